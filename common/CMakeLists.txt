@@ -23,6 +23,15 @@ add_library(ipas_core STATIC
   ipas/static_nodes.cc
   ipas/validate.cc
   ipas/actor_journal.cc
+  mission/setup.cc
+  mission/truth.cc
+  mission/actor_core.cc
+  mission/inbound.cc
+  mission/consensus_step.cc
+  mission/sensor_role.cc
+  mission/field_role.cc
+  mission/actor_role.cc
+  mission/inproc_engine.cc
   config/yaml_reader.cc
   config/scenario.cc
   record/run_record.cc

@@ -1,6 +1,10 @@
-// ipas_field_sim: the field-truth simulator, clock master and referee of an IPAST mission over Fast DDS. A thin shell over ipas::dist.
-#include "dist/process_main.h"
+// ipas_field_sim: the field-truth simulator, clock master and referee of a mission over Fast DDS
+// (field_process.h).
+#include "field_sim/field_process.h"
+#include "runtime/process_main.h"
 
 int main(int argc, char** argv) {
-  return ipas::dist::ProcessMain(argc, argv, "ipas_field_sim", "the field-truth simulator, clock master and referee", ipas::dist::RunFieldSim, false);
+  return ipas::runtime::ProcessMain(argc, argv, "ipas_field_sim",
+                                    "the field-truth simulator, clock master and referee",
+                                    ipas::field_sim::Run, false);
 }

@@ -1,6 +1,8 @@
-// ipas_sensor_agent: one mobile sensor of an IPAST mission over Fast DDS. A thin shell over ipas::dist.
-#include "dist/process_main.h"
+// ipas_sensor_agent: one mobile sensor of a mission over Fast DDS (sensor_process.h).
+#include "runtime/process_main.h"
+#include "sensor_agent/sensor_process.h"
 
 int main(int argc, char** argv) {
-  return ipas::dist::ProcessMain(argc, argv, "ipas_sensor_agent", "one mobile sensor", ipas::dist::RunSensorAgent, true);
+  return ipas::runtime::ProcessMain(argc, argv, "ipas_sensor_agent", "one mobile sensor",
+                                    ipas::sensor_agent::Run, true);
 }

@@ -149,3 +149,8 @@ add_test(NAME fault.rogue_publisher
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/rogue_test.sh $<TARGET_FILE:ipas> $<TARGET_FILE:ipas_rogue_publisher> ${PROJECT_SOURCE_DIR})
 set_tests_properties(fault.rogue_publisher PROPERTIES LABELS "integration;fault" TIMEOUT 120
                      RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=132)
+
+# The roles' schedules through scripted ports (no DDS).
+ipas_add_test(mission/actor_role_test.cpp)
+ipas_add_test(mission/sensor_role_test.cpp)
+ipas_add_test(mission/field_role_test.cpp)

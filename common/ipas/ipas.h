@@ -64,15 +64,6 @@ struct IpasResult {
   std::string failure;     // non-empty if the planner failed
 };
 
-// Returns the noisy measurement z of the threat at grid vertex v; called in sensor order.
-using MeasureFn = std::function<double(int vertex)>;
-// Optional per-iteration observer (progress lines, records).
-using IterationObserver = std::function<void(const IterationRecord&)>;
-
-// Preconditions: options valid (see config validation). Deterministic given measure().
-IpasResult RunIpas(const StaticProblem& problem, const IpasOptions& options,
-                   const MeasureFn& measure, const IterationObserver& observer = nullptr);
-
 // Sensor reconfiguration (Fig. 2.2): the minimal cover K (2.10), L (2.11), trimmed to the N_S
 // bases whose centres lie nearest a grid point (ties by index); returns the bases in L.
 std::vector<int> ReconfigurationBases(const StaticProblem& problem, const std::vector<int>& path,

@@ -372,22 +372,14 @@ void ScoreIpastMission(const IpastSetup& setup, const IpastOptions& options, Fie
 struct IpastTickView {
   int tick = 0;
   const ActorNode* actor = nullptr;
-  const FieldNode* field = nullptr;
+  const Eigen::VectorXd* truth = nullptr;  // Theta_k, the field's state at this tick
   // Network modes only (else empty / null): the sensors' filters, this tick's topology and the
   // measurements the nodes began the step with (node id order).
-  const std::vector<estimation::NetworkNode>* sensor_filters = nullptr;
+  const std::vector<const estimation::NetworkNode*>* sensor_filters = nullptr;
   const estimation::NetworkTopology* topology = nullptr;
   const std::vector<estimation::LocalMeasurement>* measurements = nullptr;
 };
 using IpastObserver = std::function<void(const IpastTickView&)>;
-
-// Runs the mission tick by tick in a fixed order: sensors report (by id) on the field's tick,
-// the actor processes the tick, in a network mode the network's filter step runs (see above),
-// commands reach sensors on the next tick, the field advances. `watch` (optional) is a path
-// whose Var/eps1 is recorded at every tick; `observer` (optional) is called after every tick.
-IpastMissionResult RunIpastMission(const IpastSetup& setup, const IpastOptions& options,
-                                   const std::vector<int>* watch = nullptr,
-                                   const IpastObserver& observer = nullptr);
 
 // True threat layers c(x_v, t_k0 + j dt_s) from a truth history, floored at 1e-3 like every
 // cost that enters a planner (referee and tests).

@@ -49,13 +49,6 @@ using ScoredObserver = std::function<void(const IterationRecord&, const Score&)>
 // Draws theta_n ~ U(lo, hi) independently (studies: U(0, 10)).
 Eigen::VectorXd RandomTheta(int n_p, double lo, double hi, std::uint64_t seed);
 
-// The in-process engine of a static mission (static_nodes.cc): sensor nodes with their own
-// noise streams (seeded from noise_seed), the actor node, and the referee's scores per
-// iteration; the same lockstep the distributed processes run.
-StaticMissionResult RunStaticMission(const StaticProblem& problem, const IpasOptions& options,
-                                     const Eigen::VectorXd& theta_true, std::uint64_t noise_seed,
-                                     const ScoredObserver& observer = nullptr);
-
 // The referee's true optimum: Dijkstra on the floored true costs.
 planning::PathResult StaticTrueOptimum(const StaticProblem& problem, const Eigen::VectorXd& c_true);
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <utility>
 
-#include "ipas/mission.h"
 
 namespace ipas {
 
@@ -180,57 +179,6 @@ ActorStep StaticActorNode::Tick(int tick, std::vector<SensorReport> reports) {
   rec.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   result_.iterations.push_back(std::move(rec));
   return step;
-}
-
-// The actor driven by a measurement function in sensor order (tests, and every caller that
-// brings its own noise); RunStaticMission is the in-process engine with sensor nodes.
-IpasResult RunIpas(const StaticProblem& problem, const IpasOptions& options,
-                   const MeasureFn& measure, const IterationObserver& observer) {
-  StaticActorNode actor(problem, options);
-  std::vector<SensorCommand> placement = InitialStaticCommands(problem, options);
-  for (int tick = 0; !actor.done(); ++tick) {
-    std::vector<SensorReport> reports;
-    for (const SensorCommand& c : placement) {
-      SensorReport r;
-      r.sensor_id = c.sensor_id;
-      r.tick = tick;
-      r.vertex = c.target_vertex;
-      r.has_measurement = c.target_vertex != kStandDown;
-      if (r.has_measurement) r.z = measure(c.target_vertex);
-      reports.push_back(r);
-    }
-    const std::size_t before = actor.result().iterations.size();
-    ActorStep step = actor.Tick(tick, std::move(reports));
-    for (const SensorCommand& c : step.commands) placement[c.sensor_id] = c;
-    if (observer && actor.result().iterations.size() > before)
-      observer(actor.result().iterations.back());
-  }
-  return actor.result();
-}
-
-StaticMissionResult RunStaticMission(const StaticProblem& problem, const IpasOptions& options,
-                                     const Eigen::VectorXd& theta_true, std::uint64_t noise_seed,
-                                     const ScoredObserver& observer) {
-  StaticMissionResult out;
-  const StaticFieldOracle truth(problem, theta_true, noise_seed);
-  out.true_optimum = StaticTrueOptimum(problem, truth.c_true());
-  const double optimum = planning::PathCost(truth.c_true(), out.true_optimum.path);
-  std::vector<SensorNode> sensors = MakeStaticSensors(problem, options, noise_seed);
-  StaticActorNode actor(problem, options);
-  for (int tick = 0; !actor.done(); ++tick) {
-    std::vector<SensorReport> reports;
-    for (SensorNode& s : sensors) reports.push_back(s.Report(tick, truth.c_true()[s.vertex()]));
-    const std::size_t before = actor.result().iterations.size();
-    ActorStep step = actor.Tick(tick, std::move(reports));
-    for (const SensorCommand& c : step.commands) sensors[c.sensor_id].OnCommand(c);
-    if (actor.result().iterations.size() > before) {
-      out.scores.push_back(ScorePath(truth.c_true(), actor.result().iterations.back().path, optimum));
-      if (observer) observer(actor.result().iterations.back(), out.scores.back());
-    }
-  }
-  out.ipas = actor.result();
-  if (!out.scores.empty()) out.final_score = out.scores.back();
-  return out;
 }
 
 }  // namespace ipas

@@ -14,7 +14,7 @@
 #include <fastcdr/exceptions/Exception.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
-#include "dist/wire.h"
+#include "runtime/wire.h"
 #include "ipas/validate.h"
 #include "transport/types.h"
 
@@ -75,32 +75,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 0: {
       msg::SensorReport m;
       if (!Deserialize(p, n, &m)) return 0;
-      Check(ipas::ValidateReport(ipas::dist::FromWire(m), lim));
+      Check(ipas::ValidateReport(ipas::runtime::FromWire(m), lim));
       break;
     }
     case 1: {
       msg::SensorCommand m;
       if (!Deserialize(p, n, &m)) return 0;
-      Check(ipas::ValidateCommand(ipas::dist::FromWire(m), lim));
+      Check(ipas::ValidateCommand(ipas::runtime::FromWire(m), lim));
       break;
     }
     case 2: {
       msg::ActorTickDone m;
       if (!Deserialize(p, n, &m)) return 0;
       for (const msg::SensorCommand& c : m.commands())
-        Check(ipas::ValidateCommand(ipas::dist::FromWire(c), lim));
+        Check(ipas::ValidateCommand(ipas::runtime::FromWire(c), lim));
       break;
     }
     case 3: {
       msg::TruthSample m;
       if (!Deserialize(p, n, &m)) return 0;
-      Check(ipas::ValidateTruth(ipas::dist::ViewOf(m), 3, lim));
+      Check(ipas::ValidateTruth(ipas::runtime::ViewOf(m), 3, lim));
       break;
     }
     case 4: {
       msg::Plan m;
       if (!Deserialize(p, n, &m)) return 0;
-      Check(ipas::ValidatePlan(ipas::dist::FromWire(m), lim));
+      Check(ipas::ValidatePlan(ipas::runtime::FromWire(m), lim));
       break;
     }
     case 5: {

@@ -1,6 +1,7 @@
 // Actor checkpoint and restart (SPEC 4.3, issue 6): the report ledger (exactly-once delivery),
 // the checkpoint's JSON form and digest, the journal files, the journal replay, and the
 // in-process engine's actor kill + restart, which must leave the mission exactly as it was.
+#include "mission/inproc_engine.h"
 #include "ipas/actor_journal.h"
 
 #include <gtest/gtest.h>
@@ -884,7 +885,7 @@ TEST(ActorJournal, ReplayRebuildsTheActorAndItsLedger) {
   // The driver is the engine: its plans are the engine's with the same sensor kill.
   IpastSetup setup = f.setup;
   setup.faults = {SensorKill(1, 120)};
-  const IpastMissionResult engine = RunIpastMission(setup, f.sc.ipast);
+  const IpastMissionResult engine = mission::RunInProcess(setup, f.sc.ipast);
   ASSERT_GE(engine.plans.size(), d.actor->plans().size());
   ExpectSamePlans(std::vector<PlanRecord>(engine.plans.begin(),
                                           engine.plans.begin() + static_cast<long>(d.actor->plans().size())),
@@ -1095,7 +1096,7 @@ TEST(ActorRestart, KilledActorsResumeAndTheMissionIsUnchanged) {
   Fixture f;
   const IpastOptions& o = f.sc.ipast;
   std::vector<const ActorNode*> clean_actor;
-  const IpastMissionResult clean = RunIpastMission(
+  const IpastMissionResult clean = mission::RunInProcess(
       f.setup, o, nullptr, [&](const IpastTickView& v) { clean_actor.push_back(v.actor); });
   ASSERT_EQ(clean.outcome, "arrived");
   ASSERT_GE(clean.plans.size(), 2u);
@@ -1120,7 +1121,7 @@ TEST(ActorRestart, KilledActorsResumeAndTheMissionIsUnchanged) {
   for (int k : kills) setup.faults.push_back(ActorKill(k));
   std::vector<const ActorNode*> actor;
   const IpastMissionResult r =
-      RunIpastMission(setup, o, nullptr, [&](const IpastTickView& v) { actor.push_back(v.actor); });
+      mission::RunInProcess(setup, o, nullptr, [&](const IpastTickView& v) { actor.push_back(v.actor); });
   ExpectSameMission(clean, r);
   ASSERT_EQ(r.actor_restarts.size(), kills.size());
   std::size_t i = 0;
@@ -1141,10 +1142,10 @@ TEST(ActorRestart, AKillAtTickZeroResumesFromNothing) {
   Fixture f;
   IpastOptions o = f.sc.ipast;
   o.t_final = 12.0;  // shorter, not arrived
-  const IpastMissionResult clean = RunIpastMission(f.setup, o);
+  const IpastMissionResult clean = mission::RunInProcess(f.setup, o);
   IpastSetup setup = f.setup;
   setup.faults = {ActorKill(0)};
-  const IpastMissionResult r = RunIpastMission(setup, o);
+  const IpastMissionResult r = mission::RunInProcess(setup, o);
   ExpectSameMission(clean, r);
   ASSERT_EQ(r.actor_restarts.size(), 1u);
   EXPECT_EQ(r.actor_restarts[0].tick, 0);
@@ -1155,10 +1156,10 @@ TEST(ActorRestart, AKillAtTickZeroResumesFromNothing) {
 TEST(ActorRestart, ActorAndSensorKillsTogetherEqualTheSensorKillAlone) {
   Fixture f;
   const IpastOptions& o = f.sc.ipast;
-  const IpastMissionResult clean = RunIpastMission(f.setup, o);
+  const IpastMissionResult clean = mission::RunInProcess(f.setup, o);
   IpastSetup sensor_only = f.setup;
   sensor_only.faults = {SensorKill(1, 100)};
-  const IpastMissionResult s = RunIpastMission(sensor_only, o);
+  const IpastMissionResult s = mission::RunInProcess(sensor_only, o);
   // The sensor kill matters (else the comparison below would prove little).
   ASSERT_EQ(s.membership.size(), 1u);
   EXPECT_EQ(s.membership[0].tick, 100);
@@ -1172,7 +1173,7 @@ TEST(ActorRestart, ActorAndSensorKillsTogetherEqualTheSensorKillAlone) {
   // Before the sensor kill, at its tick, just after, and late in the mission.
   const std::vector<int> kills = {60, 100, 101, 230, s.plans.back().ready_tick + 3};
   for (int k : kills) both.faults.push_back(ActorKill(k));
-  const IpastMissionResult r = RunIpastMission(both, o);
+  const IpastMissionResult r = mission::RunInProcess(both, o);
   ExpectSameMission(s, r);
   ASSERT_EQ(r.actor_restarts.size(), kills.size());
   for (std::size_t i = 0; i < kills.size(); ++i) {
@@ -1186,11 +1187,11 @@ TEST(ActorRestart, APlanFailMissionIsReproduced) {
   Fixture f;
   IpastOptions o = f.sc.ipast;
   o.t_final = 5.0;  // too short: the first plan fails (ipast_test's case)
-  const IpastMissionResult clean = RunIpastMission(f.setup, o);
+  const IpastMissionResult clean = mission::RunInProcess(f.setup, o);
   ASSERT_EQ(clean.outcome, "plan_fail");
   IpastSetup setup = f.setup;
   setup.faults = {ActorKill(3), ActorKill(clean.plans[0].ready_tick)};
-  const IpastMissionResult r = RunIpastMission(setup, o);
+  const IpastMissionResult r = mission::RunInProcess(setup, o);
   ExpectSameMission(clean, r);
   EXPECT_EQ(r.actor_restarts.size(), 2u);
 }
@@ -1207,9 +1208,9 @@ TEST(ActorRestart, TheScenarioFileDrivesTheRestarts) {
   Fixture f(sc);
   Fixture plain;
   plain.setup.faults = {SensorKill(0, 90)};
-  const IpastMissionResult want = RunIpastMission(plain.setup, plain.sc.ipast);
+  const IpastMissionResult want = mission::RunInProcess(plain.setup, plain.sc.ipast);
   f.setup.faults = sc.faults.inject;
-  const IpastMissionResult r = RunIpastMission(f.setup, f.sc.ipast);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, f.sc.ipast);
   ExpectSameMission(want, r);
   ASSERT_EQ(r.actor_restarts.size(), 2u);
   EXPECT_EQ(r.actor_restarts[0].tick, 37);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mission/inproc_engine.h"
 #include "config/scenario.h"
 #include "estimation/consistency.h"
 #include "ipas/ipast.h"
@@ -75,7 +76,7 @@ TEST(DecentralizedIpast, CentralizedMeanNeesLiesInTheChiSquareBandOverOneHundred
     for (ModeCase& m : modes) {
       // WHEN each mode runs the mission (ring of 4 nodes, L = 5 for the network modes)
       const IpastMissionResult r =
-          RunIpastMission(setup, WithMode(f.sc.ipast, m.mode, GraphKind::kRing));
+          mission::RunInProcess(setup, WithMode(f.sc.ipast, m.mode, GraphKind::kRing));
       ASSERT_GT(static_cast<int>(r.estimation.size()), at_tick) << "run " << run;
       m.sum += r.estimation[at_tick].nees;
     }
@@ -99,8 +100,8 @@ TEST(DecentralizedIpast, IcfWithManyRoundsOnACompleteGraphIsTheCentralizedFullRo
   full.update = estimation::KalmanUpdate::kFullRow;
   Trace central, icf;
   // WHEN both run
-  const IpastMissionResult rc = RunIpastMission(f.setup, full, nullptr, central.Observer());
-  const IpastMissionResult ri = RunIpastMission(
+  const IpastMissionResult rc = mission::RunInProcess(f.setup, full, nullptr, central.Observer());
+  const IpastMissionResult ri = mission::RunInProcess(
       f.setup, WithMode(f.sc.ipast, EstimationMode::kIcf, GraphKind::kComplete, 20), nullptr,
       icf.Observer());
   // THEN the actor's ICF estimate and covariance equal the centralized ones at every tick
@@ -139,7 +140,7 @@ TEST(DecentralizedIpast, ASensorWithoutLinksDegradesToItsLocalFilterAndTheMissio
   int isolated_ticks = 0, measured = 0;
   double max_err = 0.0;
   // WHEN the mission runs
-  const IpastMissionResult r = RunIpastMission(
+  const IpastMissionResult r = mission::RunInProcess(
       f.setup, o, nullptr, [&](const IpastTickView& v) {
         ASSERT_NE(v.topology, nullptr);
         for (int i = 0; i < o.n_s; ++i) {
@@ -149,7 +150,7 @@ TEST(DecentralizedIpast, ASensorWithoutLinksDegradesToItsLocalFilterAndTheMissio
           if (linked_yet[i]) continue;
           ++isolated_ticks;
           measured += (*v.measurements)[i].h.rows() > 0;
-          const estimation::NetworkNode& node = (*v.sensor_filters)[i];
+          const estimation::NetworkNode& node = *(*v.sensor_filters)[i];
           max_err = std::max(max_err, (node.mean() - reference[i].mean()).cwiseAbs().maxCoeff());
           max_err = std::max(
               max_err, (node.covariance() - reference[i].covariance()).cwiseAbs().maxCoeff());
@@ -180,7 +181,7 @@ TEST(DecentralizedIpast, LinksThatDropAndReturnStillLetTheMissionArrive) {
   Fixture f = Fixture::File("ipast_illustrative.yaml");
   const IpastOptions o = WithMode(f.sc.ipast, EstimationMode::kIcf, GraphKind::kDisk, 5, 2.0);
   int isolated_sensor_ticks = 0;
-  const IpastMissionResult r = RunIpastMission(f.setup, o, nullptr, [&](const IpastTickView& v) {
+  const IpastMissionResult r = mission::RunInProcess(f.setup, o, nullptr, [&](const IpastTickView& v) {
     for (int i = 0; i < o.n_s; ++i) isolated_sensor_ticks += v.topology->graph.Degree(i) == 0;
   });
   // THEN links did drop, and the mission arrived anyway.
@@ -201,13 +202,13 @@ TEST(DecentralizedIpast, KcfStaysBoundedOnTheLongHorizonScenario) {
   Eigen::MatrixXd p_open = o.lambda_0 * Eigen::MatrixXd::Identity(n_p, n_p);
   std::vector<double> tr_kcf, tr_open, sq_open;
   // WHEN the actor plans on its KCF node (ring of 11 nodes)
-  const IpastMissionResult kcf = RunIpastMission(
+  const IpastMissionResult kcf = mission::RunInProcess(
       f.setup, WithMode(o, EstimationMode::kKcf, GraphKind::kRing), nullptr,
       [&](const IpastTickView& v) {
         p_open = model.a * p_open * model.a.transpose() + model.q;
         tr_kcf.push_back(v.actor->filter().covariance().trace());
         tr_open.push_back(p_open.trace());
-        sq_open.push_back(v.field->history().back().squaredNorm() / n_p);
+        sq_open.push_back(v.truth->squaredNorm() / n_p);
       });
   // THEN the actor's covariance never exceeds the uninformed one (KCF only adds information),
   // its error stays finite, of the size its covariance claims (mean NEES < 2 n_p), and below
@@ -240,8 +241,8 @@ TEST(DecentralizedIpast, TheSameSeedGivesIdenticalRecordsInEveryMode) {
   for (EstimationMode mode : {EstimationMode::kCentralized, EstimationMode::kIcf,
                               EstimationMode::kKcf, EstimationMode::kLocal}) {
     const IpastOptions o = WithMode(f.sc.ipast, mode, GraphKind::kDisk, 3, 1.0);
-    const IpastMissionResult a = RunIpastMission(f.setup, o);
-    const IpastMissionResult b = RunIpastMission(f.setup, o);
+    const IpastMissionResult a = mission::RunInProcess(f.setup, o);
+    const IpastMissionResult b = mission::RunInProcess(f.setup, o);
     const char* name = estimation::ModeName(mode);
     ASSERT_EQ(a.estimation.size(), b.estimation.size()) << name;
     for (std::size_t k = 0; k < a.estimation.size(); ++k) {
@@ -265,8 +266,8 @@ TEST(DecentralizedIpast, TheSameSeedGivesIdenticalRecordsInEveryMode) {
 TEST(DecentralizedIpast, CentralizedModeIsUntouchedByTheNetworkKeys) {
   // GIVEN centralized mode with non-default network keys: they must not matter.
   Fixture f = Fixture::File("ipast_illustrative.yaml");
-  const IpastMissionResult a = RunIpastMission(f.setup, f.sc.ipast);
-  const IpastMissionResult b = RunIpastMission(
+  const IpastMissionResult a = mission::RunInProcess(f.setup, f.sc.ipast);
+  const IpastMissionResult b = mission::RunInProcess(
       f.setup, WithMode(f.sc.ipast, EstimationMode::kCentralized, GraphKind::kDisk, 17, 0.01));
   ASSERT_EQ(a.plans.size(), b.plans.size());
   for (std::size_t i = 0; i < a.plans.size(); ++i) EXPECT_EQ(a.plans[i].theta_hat, b.plans[i].theta_hat);

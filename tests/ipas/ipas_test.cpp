@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "ipas/ipas.h"
 
 #include <gtest/gtest.h>
@@ -82,7 +83,7 @@ TEST(Ipas, TerminatesAndMeetsTheoremOneBoundOnSeededFields) {
         opt.n_s = n_s;
         opt.max_iterations = 400;
         const Eigen::VectorXd theta = RandomTheta(n_p, 0.0, 10.0, util::MixSeed({5, (std::uint64_t)n_p, (std::uint64_t)rep}));
-        const StaticMissionResult r = RunStaticMission(pb, opt, theta, util::MixSeed({6, (std::uint64_t)n_p, (std::uint64_t)n_s, (std::uint64_t)rep}));
+        const StaticMissionResult r = mission::RunInProcess(pb, opt, theta, util::MixSeed({6, (std::uint64_t)n_p, (std::uint64_t)n_s, (std::uint64_t)rep}));
         ASSERT_TRUE(r.ipas.converged) << "N_P=" << n_p << " N_S=" << n_s << " rep=" << rep;
         const IterationRecord& last = r.ipas.iterations.back();
         EXPECT_LE(last.variance, last.eps1);
@@ -103,7 +104,7 @@ TEST(Ipas, RecordsAreConsistentOnTheIllustrativeScenario) {
   const config::Scenario sc = config::DefaultScenario();
   const StaticProblem pb = config::MakeProblem(sc);
   const Eigen::VectorXd theta = config::TruthTheta(sc);
-  const StaticMissionResult r = RunStaticMission(pb, sc.ipas, theta, sc.seed);
+  const StaticMissionResult r = mission::RunInProcess(pb, sc.ipas, theta, sc.seed);
   ASSERT_TRUE(r.ipas.converged);
   int measured = 0;
   std::set<int> prev_ident;
@@ -130,11 +131,11 @@ TEST(Ipas, SameSeedSameRunAndAStarMatchesDijkstra) {
   const config::Scenario sc = config::DefaultScenario();
   const StaticProblem pb = config::MakeProblem(sc);
   const Eigen::VectorXd theta = config::TruthTheta(sc);
-  const StaticMissionResult a = RunStaticMission(pb, sc.ipas, theta, 3);
-  const StaticMissionResult b = RunStaticMission(pb, sc.ipas, theta, 3);
+  const StaticMissionResult a = mission::RunInProcess(pb, sc.ipas, theta, 3);
+  const StaticMissionResult b = mission::RunInProcess(pb, sc.ipas, theta, 3);
   IpasOptions astar = sc.ipas;
   astar.search = planning::GraphSearch::kAStar;
-  const StaticMissionResult c = RunStaticMission(pb, astar, theta, 3);
+  const StaticMissionResult c = mission::RunInProcess(pb, astar, theta, 3);
   ASSERT_EQ(a.ipas.iterations.size(), b.ipas.iterations.size());
   ASSERT_EQ(a.ipas.iterations.size(), c.ipas.iterations.size());
   for (std::size_t i = 0; i < a.ipas.iterations.size(); ++i) {
@@ -159,7 +160,7 @@ TEST(Ipas, OptionsChangeTheRunAsDocumented) {
           o.initial = init;
           o.placement_seed = 77;
           o.max_iterations = 200;
-          const StaticMissionResult r = RunStaticMission(pb, o, theta, sc.seed);
+          const StaticMissionResult r = mission::RunInProcess(pb, o, theta, sc.seed);
           ASSERT_TRUE(r.ipas.failure.empty());
           EXPECT_TRUE(r.ipas.converged);
           const auto& first = r.ipas.iterations.front();
@@ -182,7 +183,7 @@ TEST(Ipas, InformationCriterionStopsWhenPathInformationReachesItsThreshold) {
   IpasOptions o = sc.ipas;
   o.stop = StopCriterion::kInformation;
   o.gamma = 0.2;
-  const StaticMissionResult r = RunStaticMission(pb, o, config::TruthTheta(sc), sc.seed);
+  const StaticMissionResult r = mission::RunInProcess(pb, o, config::TruthTheta(sc), sc.seed);
   ASSERT_TRUE(r.ipas.converged);
   for (const auto& it : r.ipas.iterations) {
     EXPECT_EQ(it.stop, it.information >= it.eps_info);

@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "ipas/ipast.h"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ TEST(Ipast, IllustrativeTimelineFollowsAppendixCTickByTick) {
   // GIVEN Sec. 6.4.1's phases (dt_c = 0.2, dt_p = 1, dt_r = 2, dt_m = 0.1, dt_kf = 0.05)
   Fixture f("ipast_illustrative.yaml");
   const IpastOptions& o = f.sc.ipast;
-  const IpastMissionResult r = RunIpastMission(f.setup, o);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, o);
   ASSERT_EQ(r.outcome, "arrived");
   ASSERT_GE(r.plans.size(), 2u);
   // THEN planning starts at t = 0.2, the first plan is in at 1.2, reconfiguration is done at
@@ -78,10 +79,10 @@ TEST(Ipast, PropositionTwoTermsAddUpOverEachCycle) {
   // The three (5.22) terms of plan l telescope to Var[J_l | P(t_pd)] - Var[J_l | P(t_rc)]; the
   // watched-path timeline gives both ends independently.
   Fixture f("ipast_illustrative.yaml");
-  const IpastMissionResult first = RunIpastMission(f.setup, f.sc.ipast);
+  const IpastMissionResult first = mission::RunInProcess(f.setup, f.sc.ipast);
   ASSERT_GE(first.plans.size(), 3u);
   const PlanRecord& pl = first.plans[2];
-  const IpastMissionResult r = RunIpastMission(f.setup, f.sc.ipast, &pl.vertices);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, f.sc.ipast, &pl.vertices);
   const PlanRecord& p = r.plans[2];
   ASSERT_TRUE(p.has_prop2);
   const int t_rc = r.reconfigs[1].tick;
@@ -97,7 +98,7 @@ TEST(Ipast, PropositionTwoTermsAddUpOverEachCycle) {
 
 TEST(Ipast, IllustrativeEndsConfidentAndNearTheTrueOptimum) {
   Fixture f("ipast_illustrative.yaml");
-  const IpastMissionResult r = RunIpastMission(f.setup, f.sc.ipast);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, f.sc.ipast);
   ASSERT_EQ(r.outcome, "arrived");
   const PlanRecord& fin = r.plans.back();
   EXPECT_LE(fin.variance, fin.eps1);
@@ -110,7 +111,7 @@ TEST(Ipast, IllustrativeEndsConfidentAndNearTheTrueOptimum) {
 TEST(Ipast, RefereeScoresWithTheRealisedTruth) {
   Fixture f("ipast_illustrative.yaml");
   const IpastOptions& o = f.sc.ipast;
-  const IpastMissionResult r = RunIpastMission(f.setup, o);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, o);
   // Independent replay of the truth: the same field node and seed.
   FieldNode truth(*f.problem, f.setup.dynamics, f.setup.theta0, f.setup.seed);
   truth.AdvanceTo(ToTicks(o).final_tick);
@@ -131,14 +132,14 @@ TEST(Ipast, ReportsPlanFailWhenTheWindowIsTooShort) {
   Fixture f("ipast_illustrative.yaml");
   IpastOptions o = f.sc.ipast;
   o.t_final = 5.0;  // 38 edges at 0.25 s need 9.5 s; the first plan starts at t_pd = 1.2
-  const IpastMissionResult r = RunIpastMission(f.setup, o);
+  const IpastMissionResult r = mission::RunInProcess(f.setup, o);
   EXPECT_EQ(r.outcome, "plan_fail");
   ASSERT_EQ(r.plans.size(), 1u);
   EXPECT_EQ(r.plans[0].status, planning::PlannerStatus::kNoPathInWindow);
   EXPECT_EQ(r.arrival_tick, -1);
   // Just long enough: 1.2 + 38 * 0.25 = 10.7 s admits exactly the no-wait corner-to-corner path.
   o.t_final = 10.7;
-  const IpastMissionResult ok = RunIpastMission(f.setup, o);
+  const IpastMissionResult ok = mission::RunInProcess(f.setup, o);
   ASSERT_FALSE(ok.plans.empty());
   EXPECT_EQ(ok.plans[0].status, planning::PlannerStatus::kExactSolution);
   EXPECT_EQ(ok.plans[0].vertices.size(), 39u);
@@ -146,15 +147,15 @@ TEST(Ipast, ReportsPlanFailWhenTheWindowIsTooShort) {
 
 TEST(Ipast, SameSeedSameMissionDifferentSeedDifferentMission) {
   Fixture f("ipast_illustrative.yaml");
-  const IpastMissionResult a = RunIpastMission(f.setup, f.sc.ipast);
-  const IpastMissionResult b = RunIpastMission(f.setup, f.sc.ipast);
+  const IpastMissionResult a = mission::RunInProcess(f.setup, f.sc.ipast);
+  const IpastMissionResult b = mission::RunInProcess(f.setup, f.sc.ipast);
   ASSERT_EQ(a.plans.size(), b.plans.size());
   for (std::size_t i = 0; i < a.plans.size(); ++i) {
     EXPECT_EQ(a.plans[i].vertices, b.plans[i].vertices);
     EXPECT_EQ(a.plans[i].variance, b.plans[i].variance);
   }
   f.setup.seed = 2;
-  const IpastMissionResult c = RunIpastMission(f.setup, f.sc.ipast);
+  const IpastMissionResult c = mission::RunInProcess(f.setup, f.sc.ipast);
   // P does not depend on the measured values, the estimate does.
   EXPECT_NE(a.plans[0].estimated_cost, c.plans[0].estimated_cost);
 }
@@ -199,8 +200,8 @@ namespace {
 
 TEST(Ipast, DoorsScenarioWaitingIpastIsAtMostNoWaitIpast) {
   Fixture wait("ipast_doors.yaml"), nowait("ipast_doors_nowait.yaml");
-  const IpastMissionResult w = RunIpastMission(wait.setup, wait.sc.ipast);
-  const IpastMissionResult n = RunIpastMission(nowait.setup, nowait.sc.ipast);
+  const IpastMissionResult w = mission::RunInProcess(wait.setup, wait.sc.ipast);
+  const IpastMissionResult n = mission::RunInProcess(nowait.setup, nowait.sc.ipast);
   ASSERT_EQ(w.outcome, "arrived");
   ASSERT_EQ(n.outcome, "arrived");
   EXPECT_LE(w.incurred_cost, n.incurred_cost);

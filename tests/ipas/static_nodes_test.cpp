@@ -1,5 +1,6 @@
 // Static IPAS as node cores: the lockstep engine's sensors, the actor's input checks and the
 // measure-function driver, against independent replays.
+#include "mission/inproc_engine.h"
 #include "ipas/static_nodes.h"
 
 #include <gtest/gtest.h>
@@ -59,8 +60,8 @@ TEST(StaticNodes, EachMeasurementIsTheTruthPlusItsOwnSensorsNoiseStream) {
     }
   }
   EXPECT_EQ(measured, r.total_measurements);
-  // The same mission through RunStaticMission gives the same iterations.
-  const StaticMissionResult m = RunStaticMission(f.pb, f.sc.ipas, f.theta, f.sc.seed);
+  // The same mission through the in-process engine gives the same iterations.
+  const StaticMissionResult m = mission::RunInProcess(f.pb, f.sc.ipas, f.theta, f.sc.seed);
   ASSERT_EQ(m.ipas.iterations.size(), r.iterations.size());
   for (std::size_t i = 0; i < r.iterations.size(); ++i) {
     EXPECT_EQ(m.ipas.iterations[i].z, r.iterations[i].z);
@@ -147,37 +148,6 @@ TEST(StaticNodes, ANonFiniteMeasurementIsDroppedNotApplied) {
   ASSERT_EQ(actor.result().iterations.size(), 1u);
   EXPECT_TRUE(actor.result().iterations[0].z.empty());
   EXPECT_EQ(actor.result().total_measurements, 0);
-}
-
-TEST(StaticNodes, TheMeasureFunctionDriverRunsTheSameActor) {
-  // RunIpas with a function that replays the sensors' own streams equals the engine.
-  Fixture f;
-  IpasResult r;
-  RecordReports(f, &r);
-  std::vector<SensorNode> sensors = MakeStaticSensors(f.pb, f.sc.ipas, f.sc.seed);
-  int calls = 0, tick = 0;
-  std::size_t next = 0;
-  // The driver measures in sensor order; sensor `next` is the one placed there.
-  const IpasResult d = RunIpas(f.pb, f.sc.ipas, [&](int v) {
-    ++calls;
-    while (tick < static_cast<int>(r.iterations.size()) &&
-           next >= r.iterations[tick].sensors.size()) {
-      ++tick;
-      next = 0;
-    }
-    SensorCommand c;
-    c.sensor_id = static_cast<int>(next);
-    c.target_vertex = v;
-    c.arrive_tick = tick;
-    sensors[next].OnCommand(c);
-    return sensors[next++].Report(tick, f.c_true[v]).z;
-  });
-  ASSERT_EQ(d.iterations.size(), r.iterations.size());
-  for (std::size_t i = 0; i < r.iterations.size(); ++i) {
-    EXPECT_EQ(d.iterations[i].z, r.iterations[i].z);
-    EXPECT_EQ(d.iterations[i].path, r.iterations[i].path);
-  }
-  EXPECT_EQ(calls, r.total_measurements);
 }
 
 }  // namespace

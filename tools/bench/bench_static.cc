@@ -3,6 +3,7 @@
 // ipas_bench_static (figures in docs/RESULTS.md).
 #include <benchmark/benchmark.h>
 
+#include "mission/inproc_engine.h"
 #include "config/scenario.h"
 #include "ipas/baselines.h"
 #include "ipas/mission.h"
@@ -15,7 +16,7 @@ void BM_IpasIllustrative(benchmark::State& state) {
   const Eigen::VectorXd theta = ipas::config::TruthTheta(sc);
   int iters = 0;
   for (auto _ : state) {
-    auto r = ipas::RunStaticMission(problem, sc.ipas, theta, sc.seed);
+    auto r = ipas::mission::RunInProcess(problem, sc.ipas, theta, sc.seed);
     iters = static_cast<int>(r.ipas.iterations.size());
     benchmark::DoNotOptimize(r);
   }

@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "compare.h"
 
 #include <unistd.h>
@@ -277,7 +278,7 @@ int RunCompare(const CompareOptions& o) {
     IpastOptions opt = sc.ipast;
     opt.network = row.v.network;
     const auto t0 = std::chrono::steady_clock::now();
-    row.r = RunIpastMission(setup, opt);
+    row.r = mission::RunInProcess(setup, opt);
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Summarise(row);
     rows.push_back(std::move(row));

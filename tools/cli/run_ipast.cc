@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "run_ipast.h"
 
 #include <unistd.h>
@@ -131,12 +132,8 @@ int RunIpastScenario(const config::Scenario& sc, const std::string& dir, bool qu
               "(engine inproc)\n",
               sc.name.c_str(), problem.grid.size(), problem.basis.size(), o.n_s, o.lambda_1,
               o.waiting ? "wait" : "nowait", o.t_final, static_cast<unsigned long long>(sc.seed));
-  IpastMissionResult r = RunIpastMission(setup, o);
-  // A second, identical pass records the final path's variance at every tick (Fig. 6.27).
-  if (!r.plans.empty() && !r.plans.back().vertices.empty()) {
-    const std::vector<int> final_path = r.plans.back().vertices;
-    r = RunIpastMission(setup, o, &final_path);
-  }
+  // The actor records the final path's variance at every tick (Fig. 6.27) as it goes.
+  IpastMissionResult r = mission::RunInProcess(setup, o);
   PrintAndRecord(sc, problem, r, dir, "inproc", quiet, rec);
   PrintOutcome(sc, r, dir, quiet);
   if (result) *result = r;

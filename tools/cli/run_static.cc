@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "run_static.h"
 
 #include <chrono>
@@ -67,7 +68,7 @@ int RunStaticScenario(const config::Scenario& sc, const std::string& dir, bool q
   rec.WriteScenario(config::ScenarioToYaml(sc));
   PrintHeader(sc, problem, "inproc");
   const StaticMissionResult result =
-      RunStaticMission(problem, sc.ipas, config::TruthTheta(sc), sc.seed);
+      mission::RunInProcess(problem, sc.ipas, config::TruthTheta(sc), sc.seed);
   return RecordAndPrint(sc, problem, result, rec, "inproc", dir, quiet);
 }
 

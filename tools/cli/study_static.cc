@@ -1,3 +1,4 @@
+#include "mission/inproc_engine.h"
 #include "study_static.h"
 
 #include <algorithm>
@@ -113,7 +114,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
             RandomTheta(c.n_p, 0.0, 10.0, util::MixSeed({o.seed, 1, (std::uint64_t)c.n_p, (std::uint64_t)rep}));
         const std::uint64_t noise = util::MixSeed({o.seed, 2, (std::uint64_t)c.n_p,
                                                    (std::uint64_t)c.n_s, (std::uint64_t)rep});
-        const StaticMissionResult m = RunStaticMission(pb, opt, theta, noise);
+        const StaticMissionResult m = mission::RunInProcess(pb, opt, theta, noise);
         const IterationRecord& last = m.ipas.iterations.back();
         out.push_back({"ipas", c.n_p, c.n_s, rep, (int)m.ipas.iterations.size(), m.ipas.converged,
                        m.ipas.total_measurements, last.estimated_cost, m.final_score.incurred_cost,

@@ -1,10 +1,11 @@
-// The shared command line of the three IPAST processes: --scenario, --domain, --out, --wait
+// The shared command line of the three mission processes: --scenario, --domain, --out, --wait
 // (and --id for a sensor agent), scenario validation, signal handlers, exit codes.
 #pragma once
 
-#include "dist/processes.h"
+#include "config/scenario.h"
+#include "runtime/process_options.h"
 
-namespace ipas::dist {
+namespace ipas::runtime {
 
 using ProcessFn = int (*)(const config::Scenario&, const ProcessOptions&);
 
@@ -12,4 +13,4 @@ using ProcessFn = int (*)(const config::Scenario&, const ProcessOptions&);
 int ProcessMain(int argc, char** argv, const char* name, const char* what, ProcessFn fn,
                 bool takes_sensor_id);
 
-}  // namespace ipas::dist
+}  // namespace ipas::runtime

@@ -1,4 +1,4 @@
-#include "dist/process_main.h"
+#include "runtime/process_main.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include "transport/participant.h"
 #include "transport/shutdown.h"
 
-namespace ipas::dist {
+namespace ipas::runtime {
 
 int ProcessMain(int argc, char** argv, const char* name, const char* what, ProcessFn fn,
                 bool takes_sensor_id) {
@@ -135,4 +135,4 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
   }
 }
 
-}  // namespace ipas::dist
+}  // namespace ipas::runtime

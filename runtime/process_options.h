@@ -1,15 +1,11 @@
-// The three IPAST processes' loops over Fast DDS: thin drivers of the node cores in
-// common/ipas/ipast.h. They convert wire samples to core messages and back and decide nothing.
-// Lockstep: at tick k the field simulator sends each sensor its truth sample, every sensor
-// reports, the actor processes the tick in sensor-id order and publishes ActorTickDone{k} with
-// the commands it issued; only then does the field advance to k + 1. Every wait is bounded.
+// What a mission process (actor/, sensor_agent/, field_sim/) is told on its command line.
 #pragma once
 
 #include <string>
 
 #include "config/scenario.h"
 
-namespace ipas::dist {
+namespace ipas::runtime {
 
 // DDS-Security credential files of this process's role (tools/make_security DIR: DIR/ca_cert.pem,
 // DIR/governance.p7s, DIR/<role>/{cert.pem,key.pem,permissions.p7s}). All empty: no security.
@@ -25,7 +21,7 @@ struct ProcessOptions {
   std::string out;        // JSON output (field: referee scores; actor: its outcome)
   int sensor_id = -1;     // sensor agent only
   double wait_s = 20.0;   // the bound on any single wait for a peer
-  // Time (SPEC 4.2): 0 (default) lockstep; f > 0 realtime, the field simulator ticks every
+  // Time (docs/PROTOCOL.md, Realtime): 0 (default) lockstep; f > 0 realtime, the field simulator ticks every
   // dt_kf / f wall seconds and nobody waits: reports that miss their tick land at the next one.
   // IPAST only (static IPAS has no clock). Not deterministic: for demos and soak tests.
   double realtime_factor = 0.0;
@@ -33,7 +29,7 @@ struct ProcessOptions {
   // seconds more, so that monitors and recorders joining the domain discover the mission before
   // it starts (a lockstep mission can be over in half a second). Must be below the peers' wait_s.
   double start_delay_s = 0.0;
-  // Actor only: keep the checkpoint (journal and state, common/ipas/actor_journal.h) in this
+  // Actor only: keep the checkpoint (journal and state, ipas/actor_journal.h) in this
   // directory; with resume, first rebuild the state from it and go on from the next tick.
   std::string checkpoint_dir;
   bool resume = false;
@@ -46,10 +42,4 @@ struct ProcessOptions {
   ProcessSecurity security;
 };
 
-// Exit codes: 0 done, 3 a peer did not answer within wait_s (the reason is logged), 4 DDS error.
-// They log through spdlog's default logger (ProcessMain names it after the process).
-int RunFieldSim(const config::Scenario& sc, const ProcessOptions& o);
-int RunSensorAgent(const config::Scenario& sc, const ProcessOptions& o);
-int RunActor(const config::Scenario& sc, const ProcessOptions& o);
-
-}  // namespace ipas::dist
+}  // namespace ipas::runtime

@@ -1,0 +1,100 @@
+#include "actor/actor_process.h"
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "actor/actor_ports.h"
+#include "mission/actor_role.h"
+#include "record/ipast_json.h"
+#include "runtime/driver.h"
+#include "runtime/process.h"
+
+namespace ipas::actor {
+
+namespace {
+
+namespace tr = ipas::transport;
+using runtime::Seconds;
+
+// The actor's record: its outcome, its own compute time per tick, what it refused, and how many
+// reports (and measurements) it took, each exactly once.
+nlohmann::json Record(const mission::MissionSetup& m, const mission::ActorRole& role) {
+  const mission::ActorOutcome& out = role.outcome();
+  nlohmann::json j = m.is_static ? record::StaticActorOutcomeToJson(out.ipas, out.dropped_reports)
+                                 : record::ActorOutcomeToJson(out.ipast);
+  std::vector<double> us = role.compute_us();
+  if (!us.empty()) {
+    double sum = 0.0;
+    for (double c : us) sum += c;
+    std::sort(us.begin(), us.end());
+    j["compute_wall_us_mean"] = sum / us.size();
+    j["compute_wall_us_median"] = us[us.size() / 2];
+  }
+  j["dropped_samples"] = role.inbound().ToJson();
+  j["reports_taken"] = role.ledger().taken();
+  j["measurement_reports_taken"] = role.ledger().measurements_taken();
+  if (role.consensus_dropped() > 0) j["dropped_samples"]["consensus"] = role.consensus_dropped();
+  if (out.var_watch_omitted) j["var_watch_omitted"] = true;
+  return j;
+}
+
+}  // namespace
+
+int RestartedParticipantId(int k) { return 60 + (k - 1) % 40; }
+
+int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
+  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const bool realtime = o.realtime_factor > 0.0;
+  // Resumed: the checkpoint is read first, as it also says which restart this is (unless the
+  // launcher did), hence the participant id.
+  std::unique_ptr<JournalFiles> journal;
+  if (!o.checkpoint_dir.empty()) journal = std::make_unique<JournalFiles>(o.checkpoint_dir);
+  tr::ParticipantOptions po = runtime::Participant(o);
+  if (o.resume) {
+    try {
+      journal->Load(mission::MissionJournalHeader(m));
+    } catch (const std::exception& e) {
+      return runtime::FailWith(std::string("cannot resume: ") + e.what());
+    }
+    const std::vector<JournalFault>& faults = journal->contents().faults;
+    const int restarts_before = static_cast<int>(std::count_if(
+        faults.begin(), faults.end(), [](const JournalFault& f) { return f.kind == "restart"; }));
+    po.participant_id =
+        RestartedParticipantId(o.restart_count > 0 ? o.restart_count : restarts_before + 1);
+  }
+  tr::Participant part(po);
+  Ports ports(part, realtime, o);
+  ports.journal = std::move(journal);
+  // A resumed actor waits for its peers only after the replay: some sensors may be dead for
+  // good, and the mission may already be over.
+  if (!o.resume && !ports.done_w.WaitForMatched(m.n_s + 1, Seconds(o.wait_s)))
+    return runtime::FailWith("sensors and the field simulator did not subscribe in time");
+  if (!o.resume && !ports.plan_w.WaitForMatched(1, Seconds(o.wait_s)))
+    return runtime::FailWith("the field simulator did not subscribe to plans in time");
+  if (!o.resume) spdlog::info("{} sensors and the field simulator matched", m.n_s);
+  if (m.networked()) {
+    ports.link = std::make_unique<runtime::ConsensusLink>(part, m.n_s, m.n_s + 1,
+                                                          sc.ipast.network.mode,
+                                                          m.problem->basis.size());
+    if (!ports.link->WaitForPeers(o.wait_s))
+      return runtime::FailWith("network peers did not subscribe in time");
+  }
+  mission::ActorRoleOptions ro;
+  ro.wait_s = o.wait_s;
+  ro.realtime = realtime;
+  ro.resume = o.resume;
+  ro.checkpoint_where = o.checkpoint_dir;
+  mission::ActorRole role(m, ports, ro);
+  const int rc = runtime::Drive(role, ports);
+  if (rc != 0) return rc;
+  std::ofstream(o.out) << Record(m, role).dump() << '\n';
+  // Leave only once the field simulator and the sensors have our last samples.
+  ports.done_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  ports.plan_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  return 0;
+}
+
+}  // namespace ipas::actor

@@ -1,0 +1,169 @@
+#include "mission/field_role.h"
+
+#include <algorithm>
+
+namespace ipas::mission {
+
+FieldRole::FieldRole(const MissionSetup& m, FieldPorts& ports, const RoleOptions& options)
+    : m_(m), ports_(ports), options_(options), truth_(MakeTruth(m)), shadow_(m.Sensors()), in_(m) {}
+
+Progress FieldRole::Fail(const std::string& why) {
+  failure_ = why;
+  phase_ = Phase::kDone;
+  return Progress::Done();
+}
+
+bool FieldRole::SendTruth(const SensorNode& s, int tick, bool revised) {
+  TruthSample t;
+  t.sensor_id = s.id();
+  t.tick = tick;
+  t.vertex = s.vertex();
+  t.measure = s.Measures(tick);
+  t.c = t.measure ? truth_->Threat(s.vertex()) : 0.0;
+  t.revised = revised;
+  return ports_.PublishTruth(t);
+}
+
+void FieldRole::Apply(const TickDone& d) {
+  for (const SensorCommand& c : d.commands)
+    if (c.sensor_id >= 0 && c.sensor_id < m_.n_s) shadow_[c.sensor_id].OnCommand(c);
+  n_plans_ = std::max(n_plans_, d.n_plans);
+  actor_done_ = actor_done_ || d.done;
+}
+
+void FieldRole::KeepPlans() {
+  while (std::optional<PlanRecord> p = ports_.TakePlan())
+    if (in_.Admit(ValidatePlan(*p, in_.Window(0, m_.final_tick)))) plans_[p->index] = std::move(*p);
+}
+
+void FieldRole::WaitEnded(WaitEnd why, Peer) {
+  if (why == WaitEnd::kShutdown && phase_ == Phase::kRtTick) {
+    last_ = std::min(k_, m_.final_tick);  // realtime: a shutdown ends the ticks cleanly
+    phase_ = Phase::kStop;
+  } else if (phase_ == Phase::kTickDone) {
+    const std::string what = "the tick-done of tick " + std::to_string(k_);
+    Fail("mission aborted: " + (why == WaitEnd::kPeerGone
+                                    ? "the actor is gone (its liveliness lapsed) while waiting for " + what
+                                    : "no " + what + " within the bound"));
+  } else if (phase_ == Phase::kPlans) {
+    Fail("plans missing");
+  } else {
+    Fail("stopped waiting");
+  }
+}
+
+Progress FieldRole::Advance() {
+  for (;;) {
+    ++progress_;
+    switch (phase_) {
+      case Phase::kDone:
+        return Progress::Done();
+      case Phase::kStart:
+        if (options_.realtime) {
+          phase_ = Phase::kRtSleep;
+          break;
+        }
+        for (const SensorNode& s : shadow_)
+          if (!SendTruth(s, 0, false)) return Fail("cannot write a truth sample");
+        phase_ = Phase::kAdvance;
+        break;
+      case Phase::kAdvance:
+        ports_.TickBegan(k_);
+        if (k_ < m_.final_tick) {
+          truth_->Advance();
+          for (const SensorNode& s : shadow_)
+            if (!SendTruth(s, k_ + 1, false)) return Fail("cannot write a truth sample");
+        }
+        phase_ = Phase::kTickDone;
+        break;
+      case Phase::kTickDone: {
+        std::optional<TickDone> d;
+        while ((d = ports_.TakeTickDone()) && !in_.Admit(in_.TickDone(*d, k_))) {
+        }
+        if (!d)
+          return Progress::Waiting({Input::kTickDone, k_, options_.wait_s, Peer::kActor,
+                                    options_.actor_grace_s});
+        ports_.TickTaken(k_);
+        Apply(*d);
+        // Plans as they come (a flood of bad samples must not fill the queue before the end).
+        KeepPlans();
+        if (actor_done_) {
+          last_ = std::min(k_, m_.final_tick);
+          phase_ = Phase::kStop;
+          break;
+        }
+        if (k_ < m_.final_tick) {
+          std::vector<bool> commanded(m_.n_s, false);
+          for (const SensorCommand& c : d->commands)
+            if (c.sensor_id >= 0 && c.sensor_id < m_.n_s) commanded[c.sensor_id] = true;
+          for (const SensorNode& s : shadow_)
+            if (commanded[s.id()] && !SendTruth(s, k_ + 1, true))
+              return Fail("cannot write a truth sample");
+        }
+        ++k_;
+        if (k_ > m_.final_tick) {
+          last_ = m_.final_tick;
+          phase_ = Phase::kStop;
+        } else {
+          phase_ = Phase::kAdvance;
+        }
+        break;
+      }
+      case Phase::kRtSleep:
+        // Nobody waits: commands that arrived by now apply from this tick on.
+        phase_ = Phase::kRtTick;
+        return Progress::Waiting({Input::kWallTime, k_, 0.0, Peer::kNone, 3.0, true, Peer::kNone, k_});
+      case Phase::kRtTick: {
+        while (std::optional<TickDone> d = ports_.TakeTickDone())
+          if (in_.AdmitAnyTickDone(*d)) Apply(*d);
+        if (!actor_done_ && ports_.ActorGone())
+          return Fail("mission aborted: the actor is gone (its liveliness lapsed) at tick " +
+                      std::to_string(k_));
+        if (actor_done_) {
+          last_ = std::min(k_, m_.final_tick);
+          phase_ = Phase::kStop;
+          break;
+        }
+        for (const SensorNode& s : shadow_)
+          if (!SendTruth(s, k_, false)) return Fail("cannot write a truth sample");
+        if (!ports_.PublishClock({k_, k_ * m_.ipast.dt_kf, false}))
+          return Fail("cannot write a clock tick");
+        KeepPlans();
+        if (k_ < m_.final_tick) truth_->Advance();
+        ++k_;
+        if (k_ > m_.final_tick) {
+          last_ = m_.final_tick;
+          phase_ = Phase::kStop;
+        } else {
+          phase_ = Phase::kRtSleep;
+        }
+        break;
+      }
+      case Phase::kStop:
+        ports_.TicksOver(last_);
+        if (!ports_.PublishClock({last_, m_.is_static ? 0.0 : last_ * m_.ipast.dt_kf, true}))
+          return Fail("cannot write the stop tick");
+        // In realtime the actor's last tick-done, after the stop, says how many plans there are.
+        final_count_ = !options_.realtime || actor_done_;
+        phase_ = Phase::kPlans;
+        break;
+      case Phase::kPlans: {
+        KeepPlans();
+        while (std::optional<TickDone> d = ports_.TakeTickDone()) {
+          if (!in_.AdmitAnyTickDone(*d)) continue;
+          Apply(*d);
+          final_count_ = final_count_ || d->done;
+        }
+        if (!final_count_ || static_cast<int>(plans_.size()) < n_plans_)
+          return Progress::Waiting({Input::kPlans, 0, options_.wait_s});
+        std::vector<PlanRecord> ordered;
+        for (auto& [i, p] : plans_) ordered.push_back(p);
+        scores_ = truth_->Score(std::move(ordered));
+        phase_ = Phase::kDone;
+        return Progress::Done();
+      }
+    }
+  }
+}
+
+}  // namespace ipas::mission

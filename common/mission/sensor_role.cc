@@ -1,0 +1,196 @@
+#include "mission/sensor_role.h"
+
+#include <utility>
+
+namespace ipas::mission {
+
+namespace {
+
+// Why a wait for a peer ended without its sample.
+std::string NoSample(const std::string& what, const std::string& peer, bool gone) {
+  return gone ? peer + " is gone (its liveliness lapsed) while waiting for " + what
+              : "no " + what + " within the bound";
+}
+
+}  // namespace
+
+SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports,
+                       const RoleOptions& options)
+    : m_(m),
+      id_(node.id()),
+      ports_(ports),
+      options_(options),
+      node_(std::move(node)),
+      in_(m),
+      phase_(options.realtime ? Phase::kRealtime : Phase::kFault),
+      view_{m.s0},
+      step_(id_) {
+  if (m.networked())
+    filter_ = std::make_unique<estimation::NetworkNode>(
+        id_, m.ipast.network, estimation::LinearModel::FromDynamics(m.dynamics), m.ipast.lambda_0);
+}
+
+Progress SensorRole::Fail(const std::string& why) {
+  failure_ = why;
+  phase_ = Phase::kDone;
+  return Progress::Done();
+}
+
+void SensorRole::Report(int tick, double c) {
+  const SensorReport r = node_.Report(tick, c);
+  if (!ports_.PublishReport(r)) {
+    failure_ = "cannot write a report";
+    phase_ = Phase::kDone;
+    return;
+  }
+  last_report_ = r;
+  ++reports_;
+  measurements_ += r.has_measurement ? 1 : 0;
+}
+
+void SensorRole::WaitEnded(WaitEnd why, Peer who) {
+  const bool gone = why == WaitEnd::kPeerGone;
+  switch (phase_) {
+    case Phase::kTickDone:
+      Fail(NoSample("the tick-done of tick " + std::to_string(k_ - 1), "the actor", gone));
+      break;
+    case Phase::kTruth:
+      Fail(NoSample("the truth sample of tick " + std::to_string(k_), "the field simulator", gone));
+      break;
+    case Phase::kConsensus:
+      Fail(step_.Missing());
+      break;
+    case Phase::kRealtime:
+      if (gone) {
+        Fail(who == Peer::kActor ? "the actor is gone (its liveliness lapsed)"
+                                 : "the field simulator is gone (its liveliness lapsed)");
+      } else {
+        Fail("no truth sample for " + std::to_string(options_.wait_s) + " s");
+      }
+      break;
+    default:
+      Fail("stopped waiting");
+  }
+}
+
+Progress SensorRole::Advance() {
+  for (;;) {
+    ++progress_;
+    switch (phase_) {
+      case Phase::kDone:
+        return Progress::Done();
+      case Phase::kRealtime:
+        return Realtime();
+      case Phase::kTickDone: {
+        // Tick k-1's tick-done (k = final_tick + 1 only takes the last one: it says done).
+        std::optional<TickDone> d;
+        while ((d = ports_.TakeTickDone()) && !in_.Admit(in_.TickDone(*d, k_ - 1))) {
+        }
+        if (!d)
+          return Progress::Waiting({Input::kTickDone, k_, options_.wait_s, Peer::kActor,
+                                    options_.actor_grace_s});
+        done_ = *d;
+        commanded_ = false;
+        for (const SensorCommand& c : done_.commands) commanded_ = commanded_ || c.sensor_id == id_;
+        phase_ = Phase::kApply;
+        if (filter_) {
+          // Tick k-1's network step: predict, this sensor's measurement (none if the tick-done
+          // recalled it), the graph on where everyone was at tick k-1, the rounds.
+          filter_->Predict();
+          step_.Begin(filter_.get(), NetworkMeasurement(*m_.problem, last_report_, done_.commands),
+                      StepTopology(m_.ipast.network, *m_.problem, view_, done_.actor_vertex));
+          phase_ = Phase::kConsensus;
+        }
+        break;
+      }
+      case Phase::kConsensus:
+        if (!step_.Advance(*ports_.Consensus())) {
+          if (!step_.failure().empty()) return Fail(step_.failure());
+          return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
+        }
+        view_.Apply(done_);
+        phase_ = Phase::kApply;
+        break;
+      case Phase::kApply: {
+        for (const SensorCommand& c : done_.commands)
+          if (c.sensor_id == id_) node_.OnCommand(c);
+        if (done_.done || k_ > m_.final_tick) {
+          phase_ = Phase::kDone;
+          break;
+        }
+        phase_ = Phase::kFault;
+        break;
+      }
+      case Phase::kFault:
+        for (const SensorFault& f : m_.faults) {
+          if (f.actor() || f.sensor_id != id_ || f.tick != k_) continue;
+          ports_.Strike(f);  // a process does not come back from a kill
+          if (f.kind == "kill") {
+            killed_ = true;
+            phase_ = Phase::kDone;
+            return Progress::Done();
+          }
+        }
+        phase_ = Phase::kTruth;
+        break;
+      case Phase::kTruth: {
+        std::optional<TruthSample> t;
+        while ((t = ports_.TakeTruth()) &&
+               !(in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick))) && t->tick == k_ &&
+                 t->revised == commanded_)) {
+        }
+        if (!t)
+          return Progress::Waiting({Input::kTruth, k_, options_.wait_s, Peer::kField});
+        Report(k_, t->c);
+        if (phase_ == Phase::kDone) return Progress::Done();
+        ++k_;
+        phase_ = Phase::kTickDone;
+        break;
+      }
+    }
+  }
+}
+
+Progress SensorRole::Realtime() {
+  // Report whatever tick the field is at; commands apply as they arrive.
+  auto take_done = [&] {
+    bool done = false;
+    while (std::optional<TickDone> d = ports_.TakeTickDone()) {
+      if (!in_.AdmitAnyTickDone(*d)) continue;
+      for (const SensorCommand& c : d->commands)
+        if (c.sensor_id == id_) node_.OnCommand(c);
+      done = done || d->done;
+    }
+    return done;
+  };
+  for (;;) {
+    bool done = take_done();
+    while (std::optional<ClockTick> c = ports_.TakeClock()) done = c->stop || done;
+    if (done) {
+      phase_ = Phase::kDone;
+      return Progress::Done();
+    }
+    std::optional<TruthSample> t = ports_.TakeTruth();
+    if (!t) {
+      // Both peers are watched on every pass; the actor is gone only once its samples are in.
+      Wait w{Input::kAny, truths_, options_.wait_s, Peer::kField, 3.0, false};
+      w.peer2 = Peer::kActor;
+      return Progress::Waiting(w);
+    }
+    ++truths_;
+    if (!in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick)))) continue;
+    done = take_done();
+    if (t->vertex != node_.vertex()) {
+      ++skipped_;  // the field's view of us lags a command: no measurement this tick
+    } else {
+      Report(t->tick, t->c);
+      if (phase_ == Phase::kDone) return Progress::Done();
+    }
+    if (done) {
+      phase_ = Phase::kDone;
+      return Progress::Done();
+    }
+  }
+}
+
+}  // namespace ipas::mission

@@ -1,0 +1,73 @@
+// The sensor agent's schedule (docs/PROTOCOL.md, Lockstep): one per sensor, the same in the
+// in-process engine and in its DDS process. Lockstep, at tick k: take tick k-1's tick-done (its
+// commands for this sensor apply; in a network mode tick k-1's consensus step runs first), an
+// injected fault strikes, take tick k's truth sample (the revised one when the tick-done
+// commanded this sensor), report. Realtime: report whatever tick the field is at; commands
+// apply as they come. Pure: core only; the world is behind SensorPorts.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "mission/consensus_step.h"
+#include "mission/inbound.h"
+#include "mission/ports.h"
+#include "mission/setup.h"
+
+namespace ipas::mission {
+
+struct RoleOptions {
+  double wait_s = 20.0;       // the bound on a wait for a peer
+  bool realtime = false;
+  double actor_grace_s = 3.0;  // the actor is gone after this long without liveliness
+};
+
+class SensorRole {
+ public:
+  // `node`: the sensor as tick 0 finds it (MissionSetup::Sensors()[id]).
+  SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports, const RoleOptions& options);
+  // Runs as far as the ports allow.
+  Progress Advance();
+  // A wait ended without its input: the sensor gives up (failure()).
+  void WaitEnded(WaitEnd why, Peer who);
+  const std::string& failure() const { return failure_; }
+  bool killed() const { return killed_; }  // an injected kill struck (in process)
+  // Counters for the log line at the end.
+  int reports() const { return reports_; }
+  int measurements() const { return measurements_; }
+  int skipped() const { return skipped_; }
+  const Inbound& inbound() const { return in_; }
+  const estimation::NetworkNode* filter() const { return filter_.get(); }
+  const ConsensusStep& consensus() const { return step_; }
+  int id() const { return id_; }
+  // Steps taken and messages moved (the in-process engine's measure of progress).
+  long progress() const { return progress_ + step_.moves(); }
+
+ private:
+  enum class Phase { kTickDone, kConsensus, kApply, kFault, kTruth, kRealtime, kDone };
+  Progress Fail(const std::string& why);
+  Progress Realtime();
+  void Report(int tick, double c);
+
+  const MissionSetup& m_;
+  int id_;
+  SensorPorts& ports_;
+  RoleOptions options_;
+  SensorNode node_;
+  Inbound in_;
+  Phase phase_;
+  int k_ = 0;
+  bool commanded_ = false;
+  TickDone done_;  // the tick-done being applied
+  SensorReport last_report_;
+  std::unique_ptr<estimation::NetworkNode> filter_;
+  NetworkView view_;
+  ConsensusStep step_;
+  int truths_ = 0;  // truth samples taken (realtime: the wait's key)
+  int reports_ = 0, measurements_ = 0, skipped_ = 0;
+  bool killed_ = false;
+  long progress_ = 0;
+  std::string failure_;
+};
+
+}  // namespace ipas::mission

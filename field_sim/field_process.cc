@@ -1,0 +1,160 @@
+#include "field_sim/field_process.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "mission/field_role.h"
+#include "record/ipast_json.h"
+#include "runtime/driver.h"
+#include "runtime/process.h"
+#include "runtime/wire.h"
+#include "transport/reader.h"
+#include "transport/shutdown.h"
+#include "transport/writer.h"
+
+namespace ipas::field_sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace tr = ipas::transport;
+using runtime::Seconds;
+
+// The field simulator's DDS ports: a truth writer per sensor, the clock writer, the tick-done
+// and plan readers.
+class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime::WaitPort {
+ public:
+  Ports(const tr::Participant& part, int n_s, bool realtime, double dt_kf, double factor)
+      : clock_w(part, tr::kClockTickTopic, tr::kStreamWriterProfile),
+        done_r(part, tr::kActorTickDoneTopic,
+               realtime ? tr::kStreamReaderProfile : tr::kDurableReaderProfile),
+        plan_r(part, tr::kPlanTopic, tr::kStreamReaderProfile),
+        dt_kf_(dt_kf),
+        factor_(factor) {
+    for (int id = 0; id < n_s; ++id)
+      truth_w.push_back(std::make_unique<tr::Writer<msg::TruthSample>>(
+          part, tr::TruthSampleTopic(id), tr::kStreamWriterProfile));
+  }
+
+  std::optional<mission::TickDone> TakeTickDone() override {
+    std::optional<msg::ActorTickDone> d = std::move(held_done_);
+    held_done_.reset();
+    if (!d) d = done_r.Take(std::chrono::milliseconds(0));
+    if (!d) return std::nullopt;
+    return runtime::FromWire(*d);
+  }
+  std::optional<PlanRecord> TakePlan() override {
+    std::optional<msg::Plan> p = std::move(held_plan_);
+    held_plan_.reset();
+    if (!p) p = plan_r.Take(std::chrono::milliseconds(0));
+    if (!p) return std::nullopt;
+    return runtime::FromWire(*p);
+  }
+  bool PublishTruth(const mission::TruthSample& t) override {
+    return truth_w[t.sensor_id]->Write(runtime::ToWire(t));
+  }
+  bool PublishClock(const mission::ClockTick& c) override { return clock_w.Write(runtime::ToWire(c)); }
+  bool ActorGone() override { return actor_watch_.Gone(done_r.alive_writers(), runtime::kGoneGrace); }
+  void TickBegan(int) override { t_tick_ = Clock::now(); }
+  void TickTaken(int) override {
+    tick_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t_tick_).count());
+  }
+  void TicksOver(int) override {
+    ticks_wall_s = std::chrono::duration<double>(Clock::now() - t_first).count();
+  }
+
+  bool Await(mission::Input in, std::chrono::milliseconds slice) override {
+    if (in == mission::Input::kPlans) {
+      // After the stop: the plans, and the realtime actor's last tick-dones.
+      if (!held_plan_) held_plan_ = plan_r.Take(std::chrono::milliseconds(10));
+      return held_plan_.has_value() || done_r.queued() > 0;
+    }
+    if (!held_done_) held_done_ = done_r.Take(slice);
+    return held_done_.has_value();
+  }
+  std::size_t Queued(mission::Input in) override {
+    return in == mission::Input::kPlans ? plan_r.queued() : done_r.queued() + (held_done_ ? 1 : 0);
+  }
+  int AliveWriters(mission::Peer) override { return done_r.alive_writers(); }
+  Clock::time_point TickTime(int k) override {
+    return t_first + std::chrono::duration_cast<Clock::duration>(Seconds(k * dt_kf_ / factor_));
+  }
+
+  std::vector<std::unique_ptr<tr::Writer<msg::TruthSample>>> truth_w;
+  tr::Writer<msg::ClockTick> clock_w;
+  tr::Reader<msg::ActorTickDone> done_r;
+  tr::Reader<msg::Plan> plan_r;
+  Clock::time_point t_first;
+  std::vector<double> tick_us;  // lockstep, per tick: first truth sample written to tick-done
+  double ticks_wall_s = 0.0;
+
+ private:
+  double dt_kf_, factor_;
+  Clock::time_point t_tick_;
+  runtime::PeerWatch actor_watch_;
+  std::optional<msg::ActorTickDone> held_done_;
+  std::optional<msg::Plan> held_plan_;
+};
+
+nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& role, Ports& ports,
+                      const runtime::ProcessOptions& o) {
+  nlohmann::json out = m.is_static ? record::StaticRefereeToJson(role.scores().stat)
+                                   : record::RefereeToJson(role.scores().ipast);
+  const bool realtime = o.realtime_factor > 0.0;
+  out["ticks_wall_s"] = ports.ticks_wall_s;  // tick 0 to the last tick-done: the lockstep itself
+  out["ticks"] = role.last_tick() + 1;
+  out["time_mode"] = realtime ? "realtime" : "lockstep";
+  out["dropped_samples"] = role.inbound().ToJson();
+  if (realtime) out["realtime_factor"] = o.realtime_factor;
+  std::vector<double>& t = ports.tick_us;
+  if (!t.empty()) {
+    std::sort(t.begin(), t.end());
+    out["tick_wall_us_median"] = t[t.size() / 2];
+    out["tick_wall_us_p90"] = t[t.size() * 9 / 10];
+  }
+  return out;
+}
+
+}  // namespace
+
+int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
+  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const bool realtime = o.realtime_factor > 0.0;
+  tr::Participant part(runtime::Participant(o));
+  Ports ports(part, m.n_s, realtime, sc.ipast.dt_kf, o.realtime_factor);
+  for (int id = 0; id < m.n_s; ++id)
+    if (!ports.truth_w[id]->WaitForMatched(1, Seconds(o.wait_s)))
+      return runtime::FailWith("sensor " + std::to_string(id) + " did not subscribe in time");
+  if (!ports.clock_w.WaitForMatched(m.n_s + 1, Seconds(o.wait_s)))
+    return runtime::FailWith("participants did not subscribe to the clock in time");
+  spdlog::info("{} sensors and the actor matched; ticks 0..{}", m.n_s, m.final_tick);
+  if (o.start_delay_s > 0.0) {
+    spdlog::info("holding tick 0 for {} s (--start-delay)", o.start_delay_s);
+    const auto until = Clock::now() + Seconds(o.start_delay_s);
+    while (Clock::now() < until && !tr::ShutdownRequested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  mission::RoleOptions ro;
+  ro.wait_s = o.wait_s;
+  ro.realtime = realtime;
+  ro.actor_grace_s = runtime::ActorGrace(sc);
+  mission::FieldRole role(m, ports, ro);
+  ports.t_first = Clock::now();
+  const int rc = runtime::Drive(role, ports);
+  if (rc != 0) return rc;
+  spdlog::info("ticks 0..{} in {:.3f} s wall", role.last_tick(), ports.ticks_wall_s);
+  ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  if (role.inbound().counter().total() > 0)
+    spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());
+  std::ofstream(o.out) << Record(m, role, ports, o).dump() << '\n';
+  spdlog::info("referee: {} plans scored", role.plans_scored());
+  return 0;
+}
+
+}  // namespace ipas::field_sim

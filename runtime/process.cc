@@ -1,0 +1,50 @@
+#include "runtime/process.h"
+
+#include "runtime/peer_watch.h"
+
+#include <memory>
+#include <stdexcept>
+
+namespace ipas::runtime {
+
+mission::MissionSetup MissionFromScenario(const config::Scenario& sc) {
+  mission::MissionSetup m;
+  m.owned_problem = std::make_shared<const StaticProblem>(config::MakeProblem(sc));
+  m.problem = m.owned_problem.get();
+  m.is_static = sc.kind == "ipas";
+  m.name = sc.name;
+  m.seed = sc.seed;
+  m.theta0 = config::TruthTheta(sc);
+  m.ipas = sc.ipas;
+  m.ipast = sc.ipast;
+  if (!m.is_static) m.dynamics = config::MakeDynamics(sc, *m.problem);
+  m.faults_present = sc.faults.present;
+  m.report_timeout_s = sc.faults.report_timeout;
+  m.actor_restarts = sc.faults.actor_restarts;
+  m.faults = sc.faults.inject;
+  m.Finish();
+  return m;
+}
+
+transport::ParticipantOptions Participant(const ProcessOptions& o) {
+  transport::ParticipantOptions po;
+  po.domain_id = o.domain;
+  if (!o.discovery_server.empty() && !transport::ParseDiscoveryServer(o.discovery_server, &po))
+    throw std::invalid_argument("the discovery server must be ADDR:PORT (IPv4), got '" +
+                                o.discovery_server + "'");
+  if (o.security.enabled()) {
+    po.security.identity_ca = o.security.identity_ca;
+    po.security.certificate = o.security.certificate;
+    po.security.private_key = o.security.private_key;
+    po.security.permissions_ca = o.security.permissions_ca;
+    po.security.governance = o.security.governance;
+    po.security.permissions = o.security.permissions;
+  }
+  return po;
+}
+
+double ActorGrace(const config::Scenario& sc) {
+  return sc.faults.present && sc.faults.actor_restarts > 0 ? kRestartGrace : kGoneGrace;
+}
+
+}  // namespace ipas::runtime

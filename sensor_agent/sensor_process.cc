@@ -1,0 +1,131 @@
+#include "sensor_agent/sensor_process.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "mission/sensor_role.h"
+#include "runtime/consensus_link.h"
+#include "runtime/driver.h"
+#include "runtime/faults.h"
+#include "runtime/process.h"
+#include "runtime/wire.h"
+#include "transport/reader.h"
+#include "transport/writer.h"
+
+namespace ipas::sensor_agent {
+
+namespace {
+
+namespace tr = ipas::transport;
+using runtime::Seconds;
+
+// A sensor's DDS ports: its truth topic, the tick-dones, the clock, its report writer and, in a
+// network mode, its consensus link.
+class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime::WaitPort {
+ public:
+  Ports(const tr::Participant& part, int id, bool realtime)
+      : truth_r(part, tr::TruthSampleTopic(id), tr::kStreamReaderProfile),
+        done_r(part, tr::kActorTickDoneTopic,
+               realtime ? tr::kStreamReaderProfile : tr::kDurableReaderProfile),
+        // Subscribed so the clock master counts this sensor among the participants before tick 0.
+        clock_r(part, tr::kClockTickTopic, tr::kStreamReaderProfile),
+        // Lockstep: TRANSIENT_LOCAL reports (a restarted actor is given them again); realtime,
+        // where a sensor does not wait for the actor, KEEP_ALL, so that no report is replaced
+        // unsent.
+        report_w(part, tr::kSensorReportTopic,
+                 realtime ? tr::kStreamWriterProfile : tr::kDurableWriterProfile) {}
+
+  void Strike(const SensorFault& f) override { runtime::StrikeProcess(f.tick, f); }
+  std::optional<mission::TickDone> TakeTickDone() override {
+    std::optional<msg::ActorTickDone> d = std::move(held_done_);
+    held_done_.reset();
+    if (!d) d = done_r.Take(std::chrono::milliseconds(0));
+    if (!d) return std::nullopt;
+    return runtime::FromWire(*d);
+  }
+  std::optional<mission::TruthSample> TakeTruth() override {
+    std::optional<msg::TruthSample> t = std::move(held_truth_);
+    held_truth_.reset();
+    if (!t) t = truth_r.Take(std::chrono::milliseconds(0));
+    if (!t) return std::nullopt;
+    return runtime::FromWire(*t);
+  }
+  std::optional<mission::ClockTick> TakeClock() override {
+    std::optional<msg::ClockTick> c = clock_r.Take(std::chrono::milliseconds(0));
+    if (!c) return std::nullopt;
+    return runtime::FromWire(*c);
+  }
+  bool PublishReport(const SensorReport& r) override { return report_w.Write(runtime::ToWire(r)); }
+  mission::ConsensusPort* Consensus() override { return link.get(); }
+
+  bool Await(mission::Input in, std::chrono::milliseconds slice) override {
+    switch (in) {
+      case mission::Input::kTickDone:
+        if (!held_done_) held_done_ = done_r.Take(slice);
+        return held_done_.has_value();
+      case mission::Input::kConsensus:
+        return link->Await(slice);
+      default:  // truth (realtime: anything)
+        if (!held_truth_) held_truth_ = truth_r.Take(slice);
+        return held_truth_.has_value() ||
+               (in == mission::Input::kAny && (done_r.queued() > 0 || clock_r.queued() > 0));
+    }
+  }
+  std::size_t Queued(mission::Input in) override {
+    if (in == mission::Input::kTickDone) return done_r.queued() + (held_done_ ? 1 : 0);
+    if (in == mission::Input::kConsensus) return link->queued();
+    if (in == mission::Input::kAny) return done_r.queued();
+    return truth_r.queued() + (held_truth_ ? 1 : 0);
+  }
+  int AliveWriters(mission::Peer peer) override {
+    return peer == mission::Peer::kActor ? done_r.alive_writers() : truth_r.alive_writers();
+  }
+
+  tr::Reader<msg::TruthSample> truth_r;
+  tr::Reader<msg::ActorTickDone> done_r;
+  tr::Reader<msg::ClockTick> clock_r;
+  tr::Writer<msg::SensorReport> report_w;
+  std::unique_ptr<runtime::ConsensusLink> link;
+
+ private:
+  std::optional<msg::ActorTickDone> held_done_;
+  std::optional<msg::TruthSample> held_truth_;
+};
+
+}  // namespace
+
+int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
+  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const int id = o.sensor_id;
+  const bool realtime = o.realtime_factor > 0.0;
+  if (id < 0 || id >= m.n_s) return runtime::FailWith("--id out of range");
+  tr::Participant part(runtime::Participant(o));
+  Ports ports(part, id, realtime);
+  if (!ports.report_w.WaitForMatched(1, Seconds(o.wait_s)))
+    return runtime::FailWith("the actor did not subscribe in time");
+  if (m.networked()) {
+    ports.link = std::make_unique<runtime::ConsensusLink>(part, id, m.n_s + 1, sc.ipast.network.mode,
+                                                          m.problem->basis.size());
+    if (!ports.link->WaitForPeers(o.wait_s))
+      return runtime::FailWith("network peers did not subscribe in time");
+  }
+  mission::RoleOptions ro;
+  ro.wait_s = o.wait_s;
+  ro.realtime = realtime;
+  ro.actor_grace_s = runtime::ActorGrace(sc);
+  mission::SensorRole role(m, m.Sensors().at(id), ports, ro);
+  const int rc = runtime::Drive(role, ports);
+  if (rc != 0) return rc;
+  spdlog::info("{} reports, {} measurements{}", role.reports(), role.measurements(),
+               role.skipped() ? ", " + std::to_string(role.skipped()) + " ticks skipped (moved)" : "");
+  if (role.inbound().counter().total() > 0)
+    spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());
+  // Leave only once the actor has the last report.
+  ports.report_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  return 0;
+}
+
+}  // namespace ipas::sensor_agent
