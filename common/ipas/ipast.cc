@@ -199,7 +199,7 @@ PlanRecord ActorNode::Plan(int tick, int ready_tick) {
     rec.status = planning::PlannerStatus::kNoPathInWindow;
     return rec;
   }
-  // The predicted field Theta_hat(t) = A^n Theta_hat over the window [t_pd, t_f] (SPEC 3.7);
+  // The predicted field Theta_hat(t) = A^n Theta_hat over the window [t_pd, t_f] (Appendix C line 25; docs/ALGORITHMS.md, IPAST);
   // the estimate entering this tick is at t_{k-1}.
   const Eigen::MatrixXd& a = est_.a();
   Eigen::VectorXd th = est_.theta();

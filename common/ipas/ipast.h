@@ -45,7 +45,7 @@ struct IpastOptions {
   InitialPlacement initial = InitialPlacement::kSpread;
   std::uint64_t placement_seed = 0;
   // estimation.{mode, rounds, graph, radius, kcf_gain}: centralized (the actor's filter above,
-  // with `update`) or a sensor network with the actor as node n_s (SPEC 4.4).
+  // with `update`) or a sensor network with the actor as node n_s (docs/PROTOCOL.md, Consensus over DDS).
   estimation::NetworkOptions network;
 };
 
@@ -169,7 +169,7 @@ struct ReconfigRecord {
   std::vector<SensorCommand> commands;
 };
 
-// A change of who is in the mission (SPEC 4.3): a sensor lost (no report within the bound, or
+// A change of who is in the mission (docs/PROTOCOL.md, Membership): a sensor lost (no report within the bound, or
 // its process gone) or back (a current report again).
 struct MembershipEvent {
   int tick = 0;
@@ -244,7 +244,7 @@ class ActorNode {
   // std::logic_error if the engine did not run the previous ticks' network steps.
   ActorStep Tick(int tick, std::vector<SensorReport> reports);
 
-  // Membership (SPEC 4.3), from the engine before Tick(tick): a lost sensor gets no more
+  // Membership (docs/PROTOCOL.md, Membership), from the actor role before Tick(tick): a lost sensor gets no more
   // commands and its basis goes to a live sensor at the next reconfiguration; its reports are
   // dropped until SensorBack. Each change is recorded once.
   void SensorLost(int id, int tick, const std::string& reason);

@@ -279,90 +279,105 @@ void ActorRole::Finish() {
   phase_ = Phase::kDone;
 }
 
+// Realtime: tick k is processed when the clock reaches k + 1 (or stops), with the reports that
+// came by then: one tick period for them to arrive; later ones land at the next tick.
+std::optional<Progress> ActorRole::RealtimeClock() {
+  std::optional<ClockTick> c;
+  while ((c = ports_.TakeClock()) && !(c->tick > k_ || c->stop)) {
+  }
+  if (!c) return Progress::Waiting({Input::kClock, k_, options_.wait_s, Peer::kField, 3.0, false});
+  clock_stopped_ = c->stop && c->tick <= k_;
+  TakeRealtimeReports();
+  phase_ = Phase::kTick;
+  return std::nullopt;
+}
+
+// An injected actor fault strikes here: the tick's reports taken, none applied. Then the
+// tick's membership changes.
+std::optional<Progress> ActorRole::Faults() {
+  for (const SensorFault& f : m_.faults) {
+    if (!f.actor() || f.tick != k_) continue;
+    const bool before_restart =
+        std::any_of(journaled_faults_.begin(), journaled_faults_.end(),
+                    [&](const JournalFault& j) { return j.tick == f.tick && j.kind == f.kind; });
+    if (before_restart) continue;
+    if (journal_) journal_->AppendFault({f.tick, f.kind});
+    ports_.Strike(f);  // a process does not come back from a kill
+    if (f.kind == "kill") {
+      killed_ = true;
+      phase_ = Phase::kDone;
+      return Progress::Done();
+    }
+  }
+  Membership();
+  phase_ = Phase::kTick;
+  return std::nullopt;
+}
+
+// The tick's estimate is final: its timeline point, the live status, the next tick.
+std::optional<Progress> ActorRole::EndTick() {
+  core_->EndTick(k_);
+  ++ended_;
+  if (!done_) {
+    StatusUpdate st;
+    st.tick = k_;
+    st.plans = static_cast<int>(core_->PlanCount());
+    st.l = st.plans ? core_->PlanAt(st.plans - 1).l : 0;
+    ports_.PublishStatus(st);
+  }
+  ++k_;
+  if (done_ || k_ > m_.final_tick) {
+    Finish();
+    return std::nullopt;
+  }
+  phase_ = options_.realtime ? Phase::kRtClock : Phase::kReports;
+  // A tick is a turn: whoever drives the actor sees it between two ticks.
+  return Progress::Waiting({Input::kNone});
+}
+
+std::optional<Progress> ActorRole::Step() {
+  switch (phase_) {
+    case Phase::kDone:
+      return Progress::Done();
+    case Phase::kResume:
+      if (!Resume()) return Progress::Done();
+      phase_ = options_.realtime ? Phase::kRtClock : Phase::kReports;
+      if (done_ || k_ > m_.final_tick) Finish();
+      return std::nullopt;
+    case Phase::kReports:
+      TakeLockstepReports();
+      if (!Complete()) {
+        const double bound = Timed() ? m_.report_timeout_s : options_.wait_s;
+        return Progress::Waiting({Input::kReports, k_, bound, Peer::kField, 3.0, false});
+      }
+      phase_ = Phase::kFault;
+      return std::nullopt;
+    case Phase::kRtClock:
+      return RealtimeClock();
+    case Phase::kFault:
+      return Faults();
+    case Phase::kTick:
+      RunTick();
+      if (phase_ == Phase::kDone) return Progress::Done();
+      return std::nullopt;
+    case Phase::kConsensus:
+      if (!step_.Advance(*ports_.Consensus())) {
+        if (!step_.failure().empty()) return Fail(step_.failure());
+        return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
+      }
+      view_.Apply(done_msg_);
+      phase_ = Phase::kEnd;
+      return std::nullopt;
+    case Phase::kEnd:
+      return EndTick();
+  }
+  return Progress::Done();
+}
+
 Progress ActorRole::Advance() {
   for (;;) {
     ++progress_;
-    switch (phase_) {
-      case Phase::kDone:
-        return Progress::Done();
-      case Phase::kResume:
-        if (!Resume()) return Progress::Done();
-        phase_ = options_.realtime ? Phase::kRtClock : Phase::kReports;
-        if (done_ || k_ > m_.final_tick) Finish();
-        break;
-      case Phase::kReports: {
-        TakeLockstepReports();
-        if (!Complete()) {
-          const double bound = Timed() ? m_.report_timeout_s : options_.wait_s;
-          return Progress::Waiting({Input::kReports, k_, bound, Peer::kField, 3.0, false});
-        }
-        phase_ = Phase::kFault;
-        break;
-      }
-      case Phase::kRtClock: {
-        // Tick k is processed when the clock reaches k + 1 (or stops): one tick period for the
-        // reports to arrive. Later ones land at the next tick.
-        std::optional<ClockTick> c;
-        while ((c = ports_.TakeClock()) && !(c->tick > k_ || c->stop)) {
-        }
-        if (!c) return Progress::Waiting({Input::kClock, k_, options_.wait_s, Peer::kField, 3.0, false});
-        clock_stopped_ = c->stop && c->tick <= k_;
-        TakeRealtimeReports();
-        phase_ = Phase::kTick;
-        break;
-      }
-      case Phase::kFault: {
-        // An injected actor fault strikes here: the tick's reports taken, none applied.
-        for (const SensorFault& f : m_.faults) {
-          if (!f.actor() || f.tick != k_) continue;
-          const bool before_restart =
-              std::any_of(journaled_faults_.begin(), journaled_faults_.end(),
-                          [&](const JournalFault& j) { return j.tick == f.tick && j.kind == f.kind; });
-          if (before_restart) continue;
-          if (journal_) journal_->AppendFault({f.tick, f.kind});
-          ports_.Strike(f);  // a process does not come back from a kill
-          if (f.kind == "kill") {
-            killed_ = true;
-            phase_ = Phase::kDone;
-            return Progress::Done();
-          }
-        }
-        Membership();
-        phase_ = Phase::kTick;
-        break;
-      }
-      case Phase::kTick:
-        RunTick();
-        if (phase_ == Phase::kDone) return Progress::Done();
-        break;
-      case Phase::kConsensus:
-        if (!step_.Advance(*ports_.Consensus())) {
-          if (!step_.failure().empty()) return Fail(step_.failure());
-          return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
-        }
-        view_.Apply(done_msg_);
-        phase_ = Phase::kEnd;
-        break;
-      case Phase::kEnd: {
-        core_->EndTick(k_);
-        ++ended_;
-        if (!done_) {
-          StatusUpdate st;
-          st.tick = k_;
-          st.plans = static_cast<int>(core_->PlanCount());
-          st.l = st.plans ? core_->PlanAt(st.plans - 1).l : 0;
-          ports_.PublishStatus(st);
-        }
-        ++k_;
-        if (done_ || k_ > m_.final_tick) {
-          Finish();
-          break;
-        }
-        phase_ = options_.realtime ? Phase::kRtClock : Phase::kReports;
-        // A tick is a turn: whoever drives the actor sees it between two ticks.
-        return Progress::Waiting({Input::kNone});
-      }
-    }
+    if (std::optional<Progress> p = Step()) return *p;
   }
 }
 

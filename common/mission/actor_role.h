@@ -67,6 +67,10 @@ class ActorRole {
  private:
   enum class Phase { kResume, kReports, kRtClock, kFault, kTick, kConsensus, kEnd, kDone };
   Progress Fail(const std::string& why);
+  std::optional<Progress> Step();
+  std::optional<Progress> RealtimeClock();
+  std::optional<Progress> Faults();
+  std::optional<Progress> EndTick();
   bool Resume();
   void TakeLockstepReports();
   void TakeRealtimeReports();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,11 @@ class FieldRole {
  private:
   enum class Phase { kStart, kAdvance, kTickDone, kRtSleep, kRtTick, kStop, kPlans, kDone };
   Progress Fail(const std::string& why);
+  std::optional<Progress> Step();
+  std::optional<Progress> LockstepTickDone();
+  std::optional<Progress> RealtimeTick();
+  std::optional<Progress> Plans();
+  void NextTick(Phase next);
   bool SendTruth(const SensorNode& s, int tick, bool revised);
   void Apply(const TickDone& d);
   void KeepPlans();

@@ -73,81 +73,92 @@ void SensorRole::WaitEnded(WaitEnd why, Peer who) {
   }
 }
 
+// Tick k-1's tick-done (k = final_tick + 1 only takes the last one: it says done).
+std::optional<Progress> SensorRole::TakeTickDone() {
+  std::optional<TickDone> d;
+  while ((d = ports_.TakeTickDone()) && !in_.Admit(in_.TickDone(*d, k_ - 1))) {
+  }
+  if (!d)
+    return Progress::Waiting({Input::kTickDone, k_, options_.wait_s, Peer::kActor,
+                              options_.actor_grace_s});
+  done_ = *d;
+  commanded_ = false;
+  for (const SensorCommand& c : done_.commands) commanded_ = commanded_ || c.sensor_id == id_;
+  phase_ = Phase::kApply;
+  if (filter_) {
+    // Tick k-1's network step: predict, this sensor's measurement (none if the tick-done
+    // recalled it), the graph on where everyone was at tick k-1, the rounds.
+    filter_->Predict();
+    step_.Begin(filter_.get(), NetworkMeasurement(*m_.problem, last_report_, done_.commands),
+                StepTopology(m_.ipast.network, *m_.problem, view_, done_.actor_vertex));
+    phase_ = Phase::kConsensus;
+  }
+  return std::nullopt;
+}
+
+// An injected fault of this sensor at tick k strikes before its report.
+std::optional<Progress> SensorRole::Faults() {
+  for (const SensorFault& f : m_.faults) {
+    if (f.actor() || f.sensor_id != id_ || f.tick != k_) continue;
+    ports_.Strike(f);  // a process does not come back from a kill
+    if (f.kind == "kill") {
+      killed_ = true;
+      phase_ = Phase::kDone;
+      return Progress::Done();
+    }
+  }
+  phase_ = Phase::kTruth;
+  return std::nullopt;
+}
+
+// Tick k's truth sample (the revised one when the tick-done commanded this sensor), the report.
+std::optional<Progress> SensorRole::TakeTruth() {
+  std::optional<TruthSample> t;
+  while ((t = ports_.TakeTruth()) &&
+         !(in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick))) && t->tick == k_ &&
+           t->revised == commanded_)) {
+  }
+  if (!t) return Progress::Waiting({Input::kTruth, k_, options_.wait_s, Peer::kField});
+  Report(k_, t->c);
+  if (phase_ == Phase::kDone) return Progress::Done();
+  ++k_;
+  phase_ = Phase::kTickDone;
+  return std::nullopt;
+}
+
+std::optional<Progress> SensorRole::Step() {
+  switch (phase_) {
+    case Phase::kDone:
+      return Progress::Done();
+    case Phase::kRealtime:
+      return Realtime();
+    case Phase::kTickDone:
+      return TakeTickDone();
+    case Phase::kConsensus:
+      if (!step_.Advance(*ports_.Consensus())) {
+        if (!step_.failure().empty()) return Fail(step_.failure());
+        return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
+      }
+      view_.Apply(done_);
+      phase_ = Phase::kApply;
+      return std::nullopt;
+    case Phase::kApply:
+      for (const SensorCommand& c : done_.commands)
+        if (c.sensor_id == id_) node_.OnCommand(c);
+      phase_ = done_.done || k_ > m_.final_tick ? Phase::kDone : Phase::kFault;
+      return std::nullopt;
+    case Phase::kFault:
+      return Faults();
+    case Phase::kTruth:
+      return TakeTruth();
+  }
+  return Progress::Done();
+}
+
 Progress SensorRole::Advance() {
   for (;;) {
     ++progress_;
-    switch (phase_) {
-      case Phase::kDone:
-        return Progress::Done();
-      case Phase::kRealtime:
-        return Realtime();
-      case Phase::kTickDone: {
-        // Tick k-1's tick-done (k = final_tick + 1 only takes the last one: it says done).
-        std::optional<TickDone> d;
-        while ((d = ports_.TakeTickDone()) && !in_.Admit(in_.TickDone(*d, k_ - 1))) {
-        }
-        if (!d)
-          return Progress::Waiting({Input::kTickDone, k_, options_.wait_s, Peer::kActor,
-                                    options_.actor_grace_s});
-        done_ = *d;
-        commanded_ = false;
-        for (const SensorCommand& c : done_.commands) commanded_ = commanded_ || c.sensor_id == id_;
-        phase_ = Phase::kApply;
-        if (filter_) {
-          // Tick k-1's network step: predict, this sensor's measurement (none if the tick-done
-          // recalled it), the graph on where everyone was at tick k-1, the rounds.
-          filter_->Predict();
-          step_.Begin(filter_.get(), NetworkMeasurement(*m_.problem, last_report_, done_.commands),
-                      StepTopology(m_.ipast.network, *m_.problem, view_, done_.actor_vertex));
-          phase_ = Phase::kConsensus;
-        }
-        break;
-      }
-      case Phase::kConsensus:
-        if (!step_.Advance(*ports_.Consensus())) {
-          if (!step_.failure().empty()) return Fail(step_.failure());
-          return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
-        }
-        view_.Apply(done_);
-        phase_ = Phase::kApply;
-        break;
-      case Phase::kApply: {
-        for (const SensorCommand& c : done_.commands)
-          if (c.sensor_id == id_) node_.OnCommand(c);
-        if (done_.done || k_ > m_.final_tick) {
-          phase_ = Phase::kDone;
-          break;
-        }
-        phase_ = Phase::kFault;
-        break;
-      }
-      case Phase::kFault:
-        for (const SensorFault& f : m_.faults) {
-          if (f.actor() || f.sensor_id != id_ || f.tick != k_) continue;
-          ports_.Strike(f);  // a process does not come back from a kill
-          if (f.kind == "kill") {
-            killed_ = true;
-            phase_ = Phase::kDone;
-            return Progress::Done();
-          }
-        }
-        phase_ = Phase::kTruth;
-        break;
-      case Phase::kTruth: {
-        std::optional<TruthSample> t;
-        while ((t = ports_.TakeTruth()) &&
-               !(in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick))) && t->tick == k_ &&
-                 t->revised == commanded_)) {
-        }
-        if (!t)
-          return Progress::Waiting({Input::kTruth, k_, options_.wait_s, Peer::kField});
-        Report(k_, t->c);
-        if (phase_ == Phase::kDone) return Progress::Done();
-        ++k_;
-        phase_ = Phase::kTickDone;
-        break;
-      }
-    }
+    if (std::optional<Progress> p = Step()) return *p;
   }
 }
 

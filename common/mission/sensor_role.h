@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "mission/consensus_step.h"
@@ -46,6 +47,10 @@ class SensorRole {
  private:
   enum class Phase { kTickDone, kConsensus, kApply, kFault, kTruth, kRealtime, kDone };
   Progress Fail(const std::string& why);
+  std::optional<Progress> Step();
+  std::optional<Progress> TakeTickDone();
+  std::optional<Progress> Faults();
+  std::optional<Progress> TakeTruth();
   Progress Realtime();
   void Report(int tick, double c);
 

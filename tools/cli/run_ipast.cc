@@ -36,7 +36,7 @@ void PrintAndRecord(const config::Scenario& sc, const StaticProblem& problem,
   record::WriteIpastTimeline(dir + "/timeline.csv", r, o.dt_kf);
   nlohmann::json summary = record::IpastSummary(sc, problem, r);
   summary["engine"] = engine;
-  // Samples the processes refused (SPEC 5), only when there were any (so records compare).
+  // Samples the processes refused (docs/PROTOCOL.md, Sample validation), only when there were any (so records compare).
   if (time.is_object() && time.contains("dropped") && !time["dropped"].empty())
     summary["dropped_samples"] = time["dropped"];
   // Realtime runs say so (lockstep is the default and is not written, so records compare).
