@@ -1,8 +1,9 @@
-# A fault demonstration (issue 6, SPEC 4.3; docs/RELIABILITY.md): the illustrative IPAST mission
-# with 3 sensors; sensor 1 is killed at tick 150 (t = 7.5 s) and dropped from the barrier, its basis
-# reassigned; the actor is killed at the same tick, before it has noticed, restarted from its
-# checkpoint and resumes. `ipas run configs/ipast_faults.yaml` (distributed) and `--engine inproc`
-# give the same record; the variance timeline marks the faults.
+# A fault demonstration (docs/PROTOCOL.md, Faults and actor restarts; docs/RELIABILITY.md): the
+# illustrative IPAST mission with 3 sensors; sensor 1 is killed at tick 150 (t = 7.5 s) and
+# dropped from the barrier, its basis reassigned; the actor is killed at the same tick, before it
+# has noticed, restarted from its checkpoint and resumes. `ipas run configs/ipast_faults.yaml`
+# (distributed) and `--engine inproc` give the same record; the variance timeline marks the
+# faults.
 name: ipast_faults
 kind: ipast
 seed: 1                  # measurement, process-noise and sensor-noise streams

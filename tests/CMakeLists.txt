@@ -63,9 +63,9 @@ set_tests_properties(transport.ddsping_two_processes PROPERTIES
                      LABELS integration TIMEOUT 60 ENVIRONMENT IPAS_TEST_DOMAIN=112
                      RESOURCE_LOCK dds_shm)
 
-# Several hosts (SPEC 4.5): `ipas launch --host` in three network namespaces made by the test
-# (multicast discovery; Discovery Server with multicast off), and `ipas run` with a local
-# Discovery Server. Each has its own domain id and server port. Exit 77: namespaces cannot be
+# Several hosts (docs/PROTOCOL.md, Deployment): `ipas launch --host` in three network namespaces
+# made by the test (multicast discovery; Discovery Server with multicast off), and `ipas run` with a
+# local Discovery Server. Each has its own domain id and server port. Exit 77: namespaces cannot be
 # created here (the test says why).
 foreach(variant_domain_port multicast:120:11960 server:121:11961 local_server:122:11962)
   string(REPLACE ":" ";" vdp ${variant_domain_port})
@@ -79,9 +79,10 @@ foreach(variant_domain_port multicast:120:11960 server:121:11961 local_server:12
                        ENVIRONMENT "IPAS_TEST_DOMAIN=${dom};IPAS_TEST_DS_PORT=${port}")
 endforeach()
 
-# DDS-Security (issue 6 item 4): the transport's security options and each role's permissions
-# (gtest, domain 125), and secured missions with intruders (domains 123, 124). They make their
-# credentials with tools/make_security; without openssl they skip with a message.
+# DDS-Security (docs/RELIABILITY.md, Security cases tried): the transport's security options and
+# each role's permissions (gtest, domain 125), and secured missions with intruders (domains 123,
+# 124). They make their credentials with tools/make_security; without openssl they skip with a
+# message.
 ipas_add_test(transport/security_test.cpp DDS)
 target_link_libraries(security_test PRIVATE ipas::transport)
 target_compile_definitions(security_test PRIVATE IPAS_TEST_DOMAIN=125)
@@ -102,9 +103,10 @@ endforeach()
 ipas_add_test(estimation/consistency_test.cpp)
 ipas_add_test(ipas/decentralized_test.cpp)
 
-# Bad input (issue 6 item 3): ipas_rogue_publisher sends >= 20 kinds of malformed sample on the
-# mission's topics (no DDS-Security), for a test that runs it beside a mission. The smoke test
-# runs it alone for 1 s on an empty domain (230, far from the missions' ids): every kind must be sent.
+# Bad input (docs/RELIABILITY.md, Rogue publisher): ipas_rogue_publisher sends >= 20 kinds of
+# malformed sample on the mission's topics (no DDS-Security), for a test that runs it beside a
+# mission. The smoke test runs it alone for 1 s on an empty domain (230, far from the missions'
+# ids): every kind must be sent.
 add_executable(ipas_rogue_publisher transport/rogue_publisher.cc)
 target_link_libraries(ipas_rogue_publisher PRIVATE ipas::transport ipas::idl CLI11::CLI11)
 target_compile_options(ipas_rogue_publisher PRIVATE ${IPAS_WARNINGS})
@@ -120,17 +122,18 @@ add_test(NAME transport.rogue_publisher_smoke
 set_tests_properties(transport.rogue_publisher_smoke PROPERTIES LABELS integration TIMEOUT 60
                      RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=230)
 
-# Packet loss between hosts (issue 6): 20% random UDP drop (nftables) in the sensor host's
-# namespace, in and out; the record must equal the in-process run's; the overhead is printed.
+# Packet loss between hosts (docs/RELIABILITY.md): 20% random UDP drop (nftables) in the sensor
+# host's namespace, in and out; the record must equal the in-process run's; the overhead is printed.
 add_test(NAME cli.deploy_loss
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/loss_test.sh $<TARGET_FILE:ipas> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEOUT 600
                      SKIP_RETURN_CODE 77 RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=127)
 
-# Fault tests (issue 6, SPEC 4.3), each during an IPAST mission: an injected sensor kill (the
-# record equals the in-process engine's with the same fault), a sensor hang (SIGSTOP) that is
-# lost and rejoins, the field simulator or the actor killed (everyone ends with that reason),
-# the actor killed and restarted from its checkpoint (at chosen ticks, or from outside).
+# Fault tests (docs/PROTOCOL.md, Membership and Faults and actor restarts), each during an IPAST
+# mission: an injected sensor kill (the record equals the in-process engine's with the same fault),
+# a sensor hang (SIGSTOP) that is lost and rejoins, the field simulator or the actor killed
+# (everyone ends with that reason), the actor killed and restarted from its checkpoint (at chosen
+# ticks, or from outside).
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131
                     actor_restart:133 actor_kill_anywhere:134 sensor_kill_liveliness:135
                     faults_demo:136)
@@ -143,8 +146,8 @@ foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:
                        RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=${fault_domain})
 endforeach()
 
-# Bad input (issue 6): the rogue publisher's 54 kinds of malformed sample beside a mission; all
-# dropped and counted, the record equal to the clean in-process run.
+# Bad input (docs/PROTOCOL.md, Sample validation): the rogue publisher's 54 kinds of malformed
+# sample beside a mission; all dropped and counted, the record equal to the clean in-process run.
 add_test(NAME fault.rogue_publisher
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/rogue_test.sh $<TARGET_FILE:ipas> $<TARGET_FILE:ipas_rogue_publisher> ${PROJECT_SOURCE_DIR})
 set_tests_properties(fault.rogue_publisher PROPERTIES LABELS "integration;fault" TIMEOUT 120

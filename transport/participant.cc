@@ -96,7 +96,8 @@ std::string SecurityUri(const std::string& path, const char* what) {
   return "file://" + abs.lexically_normal().string();
 }
 
-// The DDS-Security plugin properties (FASTDDS_NOTES: paths must be file:///absolute).
+// The DDS-Security plugin properties (Fast DDS takes the credential paths as file:///absolute
+// URIs).
 void AddSecurity(const SecurityFiles& f, dds::DomainParticipantQos* qos) {
   auto& props = qos->properties().properties();
   auto set = [&](const std::string& name, const std::string& value) {
@@ -122,8 +123,8 @@ void AddSecurity(const SecurityFiles& f, dds::DomainParticipantQos* qos) {
   set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
-// The profile's participant QoS turned into a Discovery Server client (FASTDDS_NOTES: clients
-// send no multicast; they reach the server at its unicast locator).
+// The profile's participant QoS turned into a Discovery Server client (a client sends no
+// multicast; it reaches the server at its unicast locator, with the server's GUID prefix).
 void MakeDiscoveryClient(const ParticipantOptions& options, dds::DomainParticipantQos* qos) {
   namespace rtps = eprosima::fastrtps::rtps;
   in_addr probe{};

@@ -65,15 +65,15 @@ inline std::string ConsensusTopic(int to_node) {
 // Profile names in configs/qos/ipas_profiles.xml.
 inline constexpr char kParticipantProfile[] = "ipas_participant";
 inline constexpr char kDiscoveryClientProfile[] = "ipas_participant_ds_client";
-// Commands, reports, ticks, tick-done: RELIABLE, KEEP_ALL, raised limits, 100 ms heartbeat,
-// 1 s liveliness lease.
+// Truth samples, clock ticks, plans (and, in realtime, reports and tick-dones): RELIABLE,
+// KEEP_ALL, raised limits, 20 ms heartbeat, 1 s liveliness lease (docs/PROTOCOL.md, QoS profiles).
 inline constexpr char kStreamWriterProfile[] = "ipas_stream_writer";
 inline constexpr char kStreamReaderProfile[] = "ipas_stream_reader";
 // Consensus messages: the stream QoS with dynamically allocated history (a sample may be 40 KB
 // and every node has a writer per other node).
 inline constexpr char kConsensusWriterProfile[] = "ipas_consensus_writer";
 inline constexpr char kConsensusReaderProfile[] = "ipas_consensus_reader";
-// State late joiners need (plan, mission status): RELIABLE, TRANSIENT_LOCAL, KEEP_LAST.
+// State late joiners need (the mission status): RELIABLE, TRANSIENT_LOCAL, KEEP_LAST.
 inline constexpr char kStateWriterProfile[] = "ipas_state_writer";
 // Lockstep sensor reports and tick-dones: the stream QoS with TRANSIENT_LOCAL (a restarted
 // actor is given the reports again; its peers, its tick-dones even if they match late).

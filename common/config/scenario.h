@@ -1,5 +1,7 @@
-// A scenario: every parameter of a mission, with the defaults of SPEC 3, loaded from YAML and
-// validated before anything runs (SPEC 5). Pure: yaml-cpp in the .cc only.
+// A scenario: every parameter of a mission with its default (configs/ipas_illustrative.yaml
+// lists them; docs/ALGORITHMS.md says where each comes from), loaded from YAML and validated
+// before anything runs: an unknown key, a wrong type or an impossible value is refused with its
+// YAML path and the allowed range. Pure: yaml-cpp in the .cc only.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +25,8 @@ struct TruthSpec {
   std::vector<double> theta;    // list: N_P values, x-fastest from the lower-left basis
 };
 
-// Where the mission's processes run (SPEC 4.5), optional. A process is named "field_sim",
-// "actor" or "sensor K" (K in [0, N_S - 1]); every process is on exactly one host.
+// Where the mission's processes run (docs/PROTOCOL.md, Deployment), optional. A process is named
+// "field_sim", "actor" or "sensor K" (K in [0, N_S - 1]); every process is on exactly one host.
 struct DeploymentHost {
   std::string name;
   bool field_sim = false;
@@ -47,7 +49,7 @@ struct Deployment {
   const DeploymentHost* Host(const std::string& name) const;
 };
 
-// DDS-Security (SPEC 4, issue 6), optional: security: {enabled: true, dir: DIR}. DIR holds the
+// DDS-Security (docs/RELIABILITY.md), optional: security: {enabled: true, dir: DIR}. DIR holds the
 // credentials tools/make_security makes (a test CA, an identity and a permissions document per
 // role, the governance); `ipas run` makes them when DIR lacks them. A relative dir is resolved
 // against the scenario file's directory by LoadScenario (ParseScenario keeps it as written).
@@ -56,8 +58,9 @@ struct Security {
   std::string dir;
 };
 
-// faults (SPEC 4.3, kind: ipast): the distributed actor's bound on waiting for a tick's reports
-// before it marks the missing sensors lost, and faults injected at chosen ticks (tests, demos).
+// faults (kind: ipast; docs/PROTOCOL.md, Membership and Faults and actor restarts): the
+// distributed actor's bound on waiting for a tick's reports before it marks the missing sensors
+// lost, and faults injected at chosen ticks (tests, demos).
 struct Faults {
   bool present = false;
   double report_timeout = 2.0;     // s (wall)

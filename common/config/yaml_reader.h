@@ -1,6 +1,6 @@
 // Validating reader over a yaml-cpp node: every key read is checked for type and range, every
 // key not read is refused, and every error names the YAML path of the offending key and the
-// allowed values (SPEC 5). Throws ConfigError; never partially applies a bad file.
+// allowed values. Throws ConfigError; never partially applies a bad file.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,8 @@
-// The estimate an actor plans on, whatever the estimation mode (SPEC 4.4): in mode centralized
-// its own Kalman filter (kalman.h) fused from the sensors' reports, as the dissertation's actor;
-// in modes icf | kcf | local its node of the sensor network (network.h), which has no
-// measurements of its own and is updated by the engine's network step. Pure Eigen; no DDS.
+// The estimate an actor plans on, whatever the estimation mode (estimation.mode): in mode
+// centralized its own Kalman filter (kalman.h) fused from the sensors' reports, as the
+// dissertation's actor; in modes icf | kcf | local its node of the sensor network (network.h),
+// which has no measurements of its own and is updated by the engine's network step. Pure Eigen;
+// no DDS.
 #pragma once
 
 #include <optional>

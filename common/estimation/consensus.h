@@ -1,4 +1,4 @@
-// Decentralized estimation over a sensor network (SPEC 4.4, Sec. 7.5): communication graphs,
+// Decentralized estimation over a sensor network (Sec. 7.5): communication graphs,
 // average-consensus weights, and node-level cores of the information-weighted consensus filter
 // (ICF), the Kalman-consensus filter (KCF), local filters (no communication) and the centralized
 // information-form reference. Pure Eigen; no planning, no DDS, no threads.

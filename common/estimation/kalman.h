@@ -1,4 +1,4 @@
-// The Kalman filter of Sec. 5.2 (SPEC 3.7): predict (5.3)-(5.4) and the well-posed T-matrix
+// The Kalman filter of Sec. 5.2: predict (5.3)-(5.4) and the well-posed T-matrix
 // measurement update (5.5)-(5.8), or, as an option, the textbook update with the full
 // measurement row. The T-matrix update is shared with the static estimator's (2.6)-(2.9).
 // Pure Eigen; no planning, no DDS.

@@ -1,4 +1,4 @@
-// One filter step of decentralized estimation over a sensor network (SPEC 4.4, issue 5), as a
+// One filter step of decentralized estimation over a sensor network (Sec. 7.5), as a
 // mode-agnostic node core (icf | kcf | local) plus the step's topology that every node derives
 // from the same agent positions. Built on consensus.h; pure Eigen, no planning, no DDS.
 //
@@ -71,8 +71,8 @@ struct NetworkMessage {
 };
 
 // One network node's filter for mode icf, kcf or local (centralized has no network node).
-// Counts what it publishes: one message per published sample (a DDS write reaches all
-// neighbours at once), and that sample's payload bytes.
+// Counts what it publishes: one message per Publish(), however many neighbours receive it (the
+// DDS engine writes it into each neighbour's inbox), and that message's payload bytes.
 class NetworkNode {
  public:
   // Throws std::invalid_argument for mode centralized, rounds < 0, or the filters' own

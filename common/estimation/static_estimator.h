@@ -1,4 +1,4 @@
-// Static threat-parameter estimator of SPEC 3.3 (Sec. 2.3): estimates only the identified
+// Static threat-parameter estimator of Sec. 2.3: estimates only the identified
 // parameters (2.5); unidentified ones keep the optimistic prior 0 with variance lambda_0.
 // Pure Eigen; no planning, no DDS.
 #pragma once

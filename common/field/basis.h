@@ -1,4 +1,4 @@
-// Gaussian spatial basis of the threat field (SPEC 3.2, eq. 2.2) with its regions of significant
+// Gaussian spatial basis of the threat field (Sec. 2.2, (2.2)) with its regions of significant
 // support (Def. 1) and estimability (Def. 2). Pure geometry and evaluation; no estimation.
 #pragma once
 
@@ -49,8 +49,9 @@ class BasisSet {
   double EstimabilityRadius() const { return (1.0 - 1.0 / std::sqrt(2.0)) * spacing_; }
   bool InEstimability(int n, const Eigen::Vector2d& x) const;
 
-  // (2.5) reading of SPEC 3.3: a sensor at x identifies the nearest basis among those whose
-  // region of support holds x (ties: lower index). Returns -1 when no support holds x.
+  // Our reading of (2.5) (docs/ALGORITHMS.md, Estimation): a sensor at x identifies the nearest
+  // basis among those whose region of support holds x (ties: lower index). Returns -1 when no
+  // support holds x.
   int Identify(const Eigen::Vector2d& x) const;
 
  private:

@@ -1,4 +1,4 @@
-// Linear dynamics of the time-varying threat parameters (SPEC 3.6, Sec. 5.3): the diffusion
+// Linear dynamics of the time-varying threat parameters (Sec. 5.3): the diffusion
 // model (5.13) with optional non-uniform diffusivity Lambda (6.1), its first-order
 // discretisation (5.14)-(5.15), and the steady-state covariance P_inf of the discrete algebraic
 // Riccati equation (Remark 4). Pure Eigen; no estimation loop, no DDS.

@@ -1,4 +1,4 @@
-// Workspace grid and its 4-connected graph (SPEC 3.1). Pure geometry: no estimation, no DDS.
+// Workspace grid and its 4-connected graph (Sec. 2.1). Pure geometry: no estimation, no DDS.
 #pragma once
 
 #include <array>

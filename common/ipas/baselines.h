@@ -1,4 +1,4 @@
-// Information-driven placement baselines of Sec. 6.1.3 (SPEC 3.5). They depend only on the
+// Information-driven placement baselines of Sec. 6.1.3. They depend only on the
 // geometry (design matrix), never on the truth, so each yields a nested order that callers
 // cache per N_P and cut at the measurement budget. Pure Eigen.
 #pragma once

@@ -1,4 +1,4 @@
-// IPAS, the interactive planning and sensing loop of Fig. 2.1 / 2.2 (SPEC 3.4), as the actor
+// IPAS, the interactive planning and sensing loop of Fig. 2.1 / 2.2, as the actor
 // runs it: it sees measurements, never the truth. Scoring against the truth is the referee's.
 #pragma once
 

@@ -22,7 +22,7 @@ Reject TickIn(int tick, const ValidationLimits& lim) {
 
 bool BasisOk(int b, const ValidationLimits& lim) { return b >= -1 && b < lim.n_p; }
 
-// Neighbours on the 4-connected grid (SPEC 3.1), or the same vertex (a wait).
+// Neighbours on the 4-connected grid (Sec. 2.1), or the same vertex (a wait).
 bool Adjacent(int a, int b, int n_r) {
   const int dr = std::abs(a / n_r - b / n_r), dc = std::abs(a % n_r - b % n_r);
   return dr + dc <= 1;

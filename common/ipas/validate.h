@@ -1,8 +1,9 @@
-// Validators for the core messages that come in from the network (SPEC 5): a sample that is
-// malformed or out of range (NaN, unknown sensor id, stale or future tick, position off the grid,
-// impossible basis or state, arrival before issue) is dropped and counted by the caller, never
-// applied. Each validator returns the first reason the sample is refused, or kOk. Pure: core
-// message structs only; no DDS (the processes convert wire samples first).
+// Validators for the core messages that come in from the network (docs/PROTOCOL.md, Sample
+// validation): a sample that is malformed or out of range (NaN, unknown sensor id, stale or future
+// tick, position off the grid, impossible basis or state, arrival before issue) is dropped and
+// counted by the caller, never applied. Each validator returns the first reason the sample is
+// refused, or kOk. Pure: core message structs only; no DDS (the processes convert wire samples
+// first).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The run record of SPEC 4.6: runs/<id>/ with the resolved scenario, events.jsonl (one JSON
+// The run record: runs/<id>/ with the resolved scenario, events.jsonl (one JSON
 // object per line) and summary.json. Keys of machine-dependent values contain "wall" or "host",
 // so two records of the same seeded run compare equal field by field once those are dropped.
 #pragma once

@@ -1,6 +1,6 @@
-# Deployment example (SPEC 4.5). The mission: Sec. 6.4.1, Figs. 6.24-6.27: IPAST on a diffusing
-# field, N_G = 400, N_P = 9, N_S = 2, lambda_1 = 25, dt_c = 0.2, dt_p = 1, dt_r = 2, dt_m = 0.1,
-# dt_kf = 0.05.
+# Deployment example (docs/PROTOCOL.md, Deployment). The mission: Sec. 6.4.1, Figs. 6.24-6.27:
+# IPAST on a diffusing field, N_G = 400, N_P = 9, N_S = 2, lambda_1 = 25, dt_c = 0.2, dt_p = 1,
+# dt_r = 2, dt_m = 0.1, dt_kf = 0.05.
 # The IPAST illustrative mission (configs/ipast_illustrative.yaml, unchanged below) on three
 # hosts: host a runs the field simulator, the actor and the Fast DDS Discovery Server; hosts b
 # and c one sensor agent each. On each host:

@@ -1,19 +1,21 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  ipas Fast DDS 2.9 QoS profiles (SPEC 4.1). Loaded by ipas::transport; names are in
-  transport/types.h. The domain id given to the participant overrides <domainId>.
+  ipas Fast DDS 2.9 QoS profiles (which samples use which: docs/PROTOCOL.md, QoS profiles).
+  Loaded by ipas::transport; names are in transport/types.h. The domain id given to the
+  participant overrides <domainId>.
 
-  Streams (clock ticks, actor tick-done, sensor commands, sensor reports, ping):
+  Streams (truth samples, clock ticks, plans, ping; in realtime also tick-dones and reports):
     RELIABLE + KEEP_ALL. The defaults keep 400 samples per instance, block write() 100 ms and
     heartbeat every 3 s: a burst beyond 400 unacknowledged samples makes write() fail and the
     sample is gone. Hence the raised limits (4000 per instance, up to 128 instances, i.e.
     sensors) and the 20 ms writer heartbeat (a lost sample is repaired within ~20-100 ms;
     see the writer profile). Fast DDS refuses an entity whose max_samples is below
     max_instances * max_samples_per_instance, also on keyless topics. Writers offer AUTOMATIC
-    liveliness with a 1 s lease (announced every 250 ms), readers request the same: a killed
-    process is reported by on_liveliness_changed within about a second (membership).
-  State (latest plan, mission status): RELIABLE + TRANSIENT_LOCAL + KEEP_LAST, so a late joiner
-    gets the last samples of each instance.
+    liveliness with a 1 s lease (announced every 250 ms), readers request the same (membership).
+    A killed process's writers, though, are reported only once its participant lease (6 s)
+    expires (Fast DDS 2.9.1; docs/RELIABILITY.md, Faults tried).
+  State (mission status): RELIABLE + TRANSIENT_LOCAL + KEEP_LAST, so a late joiner gets the
+    last samples of each instance. Lockstep reports and tick-dones: the durable profiles below.
   Data sharing is OFF everywhere: Fast DDS turns it on by itself for bounded types (ClockTick,
     SensorCommand, ...) and sizes its /dev/shm pool by max_samples, which with the stream limits
     is a 137 MB file per writer. Inter-process traffic goes through the SHM transport (or UDP).

@@ -81,9 +81,9 @@ case "$case_name" in
         cmp -s "$tmp/d_$scen/timeline.csv" "$tmp/i_$scen/timeline.csv" || fail "$scen: timelines differ"
       fi
     done
-    # Decentralized estimation (issue 5): every mode, over DDS between neighbours, equals the
-    # in-process engine too (exit code, events, summary, timeline). The disk graph's links drop
-    # and return as the sensors move.
+    # Decentralized estimation (docs/PROTOCOL.md, Consensus over DDS): every mode, over DDS between
+    # neighbours, equals the in-process engine too (exit code, events, summary, timeline). The disk
+    # graph's links drop and return as the sensors move.
     base="$src/configs/ipast_illustrative.yaml"
     for variant in "icf ring 5 1.0 2" "kcf complete 1 1.0 2" "local complete 1 1.0 2" "icf disk 3 0.6 4"; do
       set -- $variant
@@ -103,8 +103,8 @@ case "$case_name" in
     [ "$shm_after" -le "$shm_before" ] || fail "shared-memory files left behind ($shm_before -> $shm_after)"
     ;;
   dist_modes)
-    # Realtime mode (SPEC 4.2) completes on its own, says so in the record, and the launcher
-    # shows live progress; every process logs through spdlog into the record's logs/.
+    # Realtime mode (docs/PROTOCOL.md, Realtime) completes on its own, says so in the record, and
+    # the launcher shows live progress; every process logs through spdlog into the record's logs/.
     domain="${IPAS_TEST_DOMAIN:-114}"
     # A read-only monitor watches the (realtime, so long enough to discover) mission.
     "$ipas" monitor --domain "$domain" --idle 60 --every 0 > "$tmp/monitor.log" 2>&1 &

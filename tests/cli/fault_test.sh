@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fault tests (issue 6, SPEC 4.3), each during an IPAST mission over Fast DDS:
+# Fault tests (docs/PROTOCOL.md, Membership and Faults and actor restarts), each during an IPAST
+# mission over Fast DDS:
 #   fault_test.sh IPAS SRC CASE      CASE: sensor_kill | sensor_kill_liveliness | sensor_stop |
 #                                          field_death | actor_death |
 #                                          actor_restart | actor_kill_anywhere | faults_demo

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Packet loss between hosts (issue 6): two network namespaces joined by a veth pair, host a runs
-# the field simulator and the actor (and assembles the record), host b both sensor agents, over
-# multicast discovery. The illustrative IPAST mission runs twice in the same namespaces, with
-# `ipas launch --host` on each host: first lossless, then with nftables in host b's namespace
-# dropping 20% of the UDP packets in each direction (`numgen random mod 10 < 2 counter drop` on
-# input and on output of b's interface; b's sensors still talk to each other over loopback/SHM,
-# only host-to-host traffic is hit). Both records must equal the lossless in-process run
-# (`ipas run --engine inproc`, record_compare.py --ignore engine); the drop counters must be > 0;
-# the time overhead (lossy wall - lossless wall) is printed:
+# Packet loss between hosts (docs/RELIABILITY.md): two network namespaces joined by a veth pair,
+# host a runs the field simulator and the actor (and assembles the record), host b both sensor
+# agents, over multicast discovery. The illustrative IPAST mission runs twice in the same
+# namespaces, with `ipas launch --host` on each host: first lossless, then with nftables in host b's
+# namespace dropping 20% of the UDP packets in each direction (`numgen random mod 10 < 2 counter
+# drop` on input and on output of b's interface; b's sensors still talk to each other over
+# loopback/SHM, only host-to-host traffic is hit). Both records must equal the lossless in-process
+# run (`ipas run --engine inproc`, record_compare.py --ignore engine); the drop counters must
+# be > 0; the time overhead (lossy wall - lossless wall) is printed:
 #   loss: dropped IN/SEEN_IN in, OUT/SEEN_OUT out (P %) ...
 #   overhead: lossless X s, 20% loss Y s wall: +Z s (xR)
 # Usage: loss_test.sh IPAS_BINARY SOURCE_DIR [PERCENT_TENTHS]   (default 2: 20%)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Several hosts on one machine (SPEC 4.5): three network namespaces a, b, c joined by veth pairs
-# to a Linux bridge (in a fourth namespace, the "switch"; addresses only inside the namespaces,
-# 10.77.0.0/24), `ipas launch --host X` in each, and the record of host a (field_sim + actor) must
-# equal the in-process run of the same scenario.
+# Several hosts on one machine (docs/PROTOCOL.md, Deployment): three network namespaces a, b, c
+# joined by veth pairs to a Linux bridge (in a fourth namespace, the "switch"; addresses only inside
+# the namespaces, 10.77.0.0/24), `ipas launch --host X` in each, and the record of host a
+# (field_sim + actor) must equal the in-process run of the same scenario.
 #   multicast: simple discovery over SPDP multicast (multicast route on every host).
 #   server:    a Fast DDS Discovery Server on host a; multicast is off on every host's interface
 #              and there is no multicast route. A packet counter on the switch proves that no

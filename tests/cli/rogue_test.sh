@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Bad input (issue 6, SPEC 5): a rogue publisher (no DDS-Security) floods the mission's topics
-# with every kind of malformed or out-of-range sample it knows (tests/transport/rogue_publisher.cc)
-# and replays every genuine report and tick-done it receives twice (--replay 2), while a lockstep
-# IPAST mission runs. Every bad sample is dropped and counted, every replayed copy is refused
-# (reports by their sequence numbers, tick-dones by their ticks), and the record equals the clean
-# in-process run's. (Forged samples that are well-formed and new only DDS-Security keeps out:
-# security.intruders.)
+# Bad input (docs/PROTOCOL.md, Sample validation): a rogue publisher (no DDS-Security) floods the
+# mission's topics with every kind of malformed or out-of-range sample it knows
+# (tests/transport/rogue_publisher.cc) and replays every genuine report and tick-done it receives
+# twice (--replay 2), while a lockstep IPAST mission runs. Every bad sample is dropped and counted,
+# every replayed copy is refused (reports by their sequence numbers, tick-dones by their ticks), and
+# the record equals the clean in-process run's. (Forged samples that are well-formed and new only
+# DDS-Security keeps out: security.intruders.)
 #   rogue_test.sh IPAS ROGUE SRC
 set -u
 ipas="$1"; rogue="$2"; src="$3"

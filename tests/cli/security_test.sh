@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# DDS-Security end to end (issue 6 item 4), each on its own domain ($IPAS_TEST_DOMAIN):
+# DDS-Security end to end (docs/RELIABILITY.md, Security cases tried), each on its own domain
+# ($IPAS_TEST_DOMAIN):
 #   secured_record  `ipas run` of the IPAST illustrative mission with security on (credentials made
 #                   by the launcher through tools/make_security) gives the in-process record; a
 #                   secured monitor (monitor role) follows it.

@@ -16,7 +16,7 @@
 namespace ipas::estimation {
 namespace {
 
-constexpr double kAgreeTol = 1e-6;     // ICF / KCF against centralized (issue 5)
+constexpr double kAgreeTol = 1e-6;     // ICF / KCF against centralized
 constexpr double kFilterTol = 1e-8;    // two exact implementations of the same filter
 constexpr double kWeightTol = 1e-15;   // row sums of consensus weights
 constexpr double kLambda0 = 1000.0;    // configs' estimation.lambda_0

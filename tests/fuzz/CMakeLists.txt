@@ -1,6 +1,7 @@
-# libFuzzer targets (issue 6 item 3), only with -DIPAS_FUZZ=ON and clang (tools/fuzz). Everything
-# in this build is compiled with -fsanitize=fuzzer-no-link,address,undefined (root CMakeLists).
-# CTest label fuzz: each target runs for IPAS_FUZZ_SECONDS (default 20) from its seed corpus.
+# libFuzzer targets (docs/RELIABILITY.md, Bad input tried), only with -DIPAS_FUZZ=ON and clang
+# (tools/fuzz). Everything in this build is compiled with
+# -fsanitize=fuzzer-no-link,address,undefined (root CMakeLists). CTest label fuzz: each target runs
+# for IPAS_FUZZ_SECONDS (default 20) from its seed corpus.
 set(IPAS_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
 
 add_executable(scenario_fuzz scenario_fuzz.cc)

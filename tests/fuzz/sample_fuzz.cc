@@ -1,9 +1,9 @@
-// libFuzzer target: arbitrary bytes as a sample of each IDL type (SPEC 5). The first byte picks
-// the type; the rest is the serialized payload (CDR encapsulation header first) handed to the
-// generated PubSubType's deserialize, as Fast DDS does with a sample from the network. A sample
-// that deserializes is converted to the core message and run through its validator
-// (common/ipas/validate.h); the verdict must be a reason in range. Crashes, uncaught exceptions,
-// hangs and undefined behaviour (ASan/UBSan) are findings.
+// libFuzzer target: arbitrary bytes as a sample of each IDL type (docs/PROTOCOL.md, Sample
+// validation). The first byte picks the type; the rest is the serialized payload (CDR encapsulation
+// header first) handed to the generated PubSubType's deserialize, as Fast DDS does with a sample
+// from the network. A sample that deserializes is converted to the core message and run through its
+// validator (common/ipas/validate.h); the verdict must be a reason in range. Crashes, uncaught
+// exceptions, hangs and undefined behaviour (ASan/UBSan) are findings.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

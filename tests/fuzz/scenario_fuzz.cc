@@ -1,4 +1,4 @@
-// libFuzzer target: config::ParseScenario on arbitrary bytes (SPEC 5). The only acceptable
+// libFuzzer target: config::ParseScenario on arbitrary bytes (bad input). The only acceptable
 // outcomes are a scenario or a config::ConfigError; any other exception (uncaught: abort), a
 // crash, a hang or undefined behaviour (ASan/UBSan) is a finding. An accepted scenario must
 // also round-trip: ScenarioToYaml of it parses again to the same YAML, and (kind: ipast) give the

@@ -1,6 +1,7 @@
-// Actor checkpoint and restart (SPEC 4.3, issue 6): the report ledger (exactly-once delivery),
-// the checkpoint's JSON form and digest, the journal files, the journal replay, and the
-// in-process engine's actor kill + restart, which must leave the mission exactly as it was.
+// Actor checkpoint and restart (docs/PROTOCOL.md, Faults and actor restarts): the report ledger
+// (exactly-once delivery), the checkpoint's JSON form and digest, the journal files, the journal
+// replay, and the in-process engine's actor kill + restart, which must leave the mission exactly as
+// it was.
 #include "ipas/actor_journal.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// IPAST with decentralized estimation (issue 5): the in-process engine's network step, against
+// IPAST with decentralized estimation (Sec. 7.5): the in-process engine's network step, against
 // independent computations (a centralized full-row run, a stand-alone local filter, the chi-square
 // distribution).
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
-// The incoming-sample validators (SPEC 5): every kind of malformed sample is refused with its
-// reason, every well-formed one passes, and the counter counts by reason.
+// The incoming-sample validators (docs/PROTOCOL.md, Sample validation): every kind of malformed
+// sample is refused with its reason, every well-formed one passes, and the counter counts by
+// reason.
 #include "ipas/validate.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// configs/qos/ipas_profiles.xml as Fast DDS parses it: the values SPEC 4.1 and the Fast DDS
-// notes ask for (raised KEEP_ALL limits, 20 ms stream heartbeat, liveliness lease, TRANSIENT_LOCAL
-// state, no data sharing, discovery-server client), and the errors a bad domain, file or profile
-// name give.
+// configs/qos/ipas_profiles.xml as Fast DDS parses it: the QoS that docs/PROTOCOL.md (QoS
+// profiles) describes (raised KEEP_ALL limits, 20 ms stream heartbeat, liveliness lease,
+// TRANSIENT_LOCAL state, no data sharing, discovery-server client), and the errors a bad domain,
+// file or profile name give.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

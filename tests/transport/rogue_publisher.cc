@@ -1,6 +1,6 @@
 // ipas_rogue_publisher: a rogue participant (no DDS-Security) that joins a domain and publishes
-// malformed or out-of-range samples on the mission's topics (issue 6 item 3, SPEC 5), so that a
-// test can run it beside a mission and check that every one is dropped and counted by the
+// malformed or out-of-range samples on the mission's topics (docs/PROTOCOL.md, Sample validation),
+// so that a test can run it beside a mission and check that every one is dropped and counted by the
 // validators (common/ipas/validate.h) and that the mission's record is unchanged.
 //
 // Each "kind" is one way a sample can be wrong, with a label. Every --period-ms the tool sends one

@@ -1,6 +1,7 @@
-// DDS-Security in the transport (issue 6 item 4): credentials from tools/make_security reach
-// Fast DDS's built-in plugins, access control refuses locally what a role may not do, and a
-// missing credential file is named. Needs openssl (skipped with a message when it is missing).
+// DDS-Security in the transport (docs/RELIABILITY.md, Security cases tried): credentials from
+// tools/make_security reach Fast DDS's built-in plugins, access control refuses locally what a role
+// may not do, and a missing credential file is named. Needs openssl (skipped with a message when it
+// is missing).
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -1,7 +1,7 @@
 // `ipas compare SCENARIO`: the same seeded IPAST mission under every estimation mode
 // (centralized, local, ICF over a sweep of L, KCF) and communication graph (a disk radius
-// sweep), in the in-process engine (SPEC 4.4, issue 5). Writes compare.csv, compare.json,
-// timeseries.csv and compare.md, and draws figures with tools/plot_compare.
+// sweep), in the in-process engine. Writes compare.csv, compare.json, timeseries.csv and
+// compare.md, and draws figures with tools/plot_compare.
 #pragma once
 
 #include <string>

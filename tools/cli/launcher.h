@@ -43,7 +43,7 @@ struct MissionLaunch {
   int domain = 0;
   std::string discovery_server;  // ADDR:PORT of the Discovery Server; empty: multicast
   double wait_s = 0.0;           // > 0: --wait for every process (bound on a wait for a peer)
-  double realtime_factor = 0.0;  // > 0: --realtime for every process (SPEC 4.2); 0: lockstep
+  double realtime_factor = 0.0;  // > 0: --realtime for every process; 0: lockstep
   double start_delay_s = 0.0;    // > 0: the field simulator's --start-delay
   // > 0: the actor keeps its checkpoint in out_dir/checkpoint and is restarted (--resume) up to
   // this many times when it dies (scenario faults.actor_restarts).
@@ -126,8 +126,8 @@ struct LaunchResult {
   double wall_s = 0.0;
   bool ok() const;
   // The field simulator and the actor (those that ran here) exited 0: the record can be made.
-  // A sensor agent that failed (crash, injected kill) does not end the mission (SPEC 4.3): the
-  // actor drops it from the barrier and the record lists it.
+  // A sensor agent that failed (crash, injected kill) does not end the mission: the actor drops
+  // it from the barrier and the record lists it (docs/PROTOCOL.md, Membership).
   bool MissionOk() const;
   // One line per process that failed: "  sensor 1: exit 3".
   std::string Failures() const;

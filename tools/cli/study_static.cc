@@ -194,7 +194,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
         << '\n';
   }
 
-  // Fidelity checks of issue 2, written as a markdown table.
+  // The fidelity checks against Secs. 6.1.2-6.1.3 (docs/RESULTS.md), written as a markdown table.
   std::vector<std::string> methods = {"frame_potential", "greedy_mmse", "random"};
   if (o.with_mutual_info) methods.push_back("mutual_info");
   // Within kTiePp percentage points counts as a tie: cells where every method is optimal to

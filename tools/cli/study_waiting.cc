@@ -58,7 +58,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Relative margin by which a cost must exceed another to count as worse (SPEC: 1e-9).
+// Relative margin by which a cost must exceed another to count as worse: far above rounding,
+// far below any real difference in cost.
 constexpr double kRelMargin = 1e-9;
 
 double Ms(Clock::time_point a, Clock::time_point b) {

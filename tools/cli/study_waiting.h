@@ -15,7 +15,7 @@
 
 namespace ipas::study {
 
-// The released study code's settings (SPEC 3.8).
+// The released study code's settings (docs/ALGORITHMS.md, Time-expanded planners).
 struct WaitingSettings {
   int n_r = 40;
   double lo = -10.0, hi = 10.0;  // workspace [lo, hi]^2
