@@ -163,9 +163,10 @@ std::string Table(const config::Scenario& sc, const std::vector<Row>& rows) {
   md << "\n" << sc.name << ", seed " << sc.seed << ", N_P = " << sc.basis.n_p << ", N_S = "
      << sc.ipast.n_s << " (+ the actor as node " << sc.ipast.n_s << "), kcf_gain "
      << sc.ipast.network.kcf_gain << ". Mean RMSE / NEES over every tick of the actor's "
-     << "estimate against the truth; last Var / eps1: the last path found (5.20), (5.21); msgs/node: consensus messages published per node over the "
-     << "mission (one DDS sample reaches all neighbours); kB: payload bytes (consensus.h); isolated: "
-     << "share of node-ticks without any link.\n";
+     << "estimate against the truth; last Var / eps1: the last path found (5.20), (5.21); "
+     << "msgs/node: consensus messages published per node over the mission (one per round, "
+     << "however many neighbours receive it); kB: payload bytes (consensus.h); isolated: share of "
+     << "node-ticks without any link.\n";
   return md.str();
 }
 

@@ -90,30 +90,42 @@ std::vector<int> ParseList(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"ipas: interactive planning and sensing (in-process engine)"};
+  CLI::App app{
+      "ipas: interactive planning and sensing. `run` runs a mission as separate processes "
+      "(field simulator, actor, sensor agents) over Fast DDS, in lockstep by default, or with "
+      "--engine inproc the same nodes in one process; `launch` runs one host's processes of a "
+      "deployed mission; `study`, `compare` and `bench` run in process"};
   app.require_subcommand(1);
 
   std::string scenario, out;
   long long seed = -1;
   bool quiet = false, no_plot = false;
-  CLI::App* run = app.add_subcommand("run", "Run a mission and write runs/<id>/ with figures");
-  run->add_option("scenario", scenario, "Scenario YAML (default: the built-in illustrative one)");
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a mission (static IPAS or IPAST), distributed over Fast DDS by default, and "
+             "write runs/<id>/ with figures");
+  run->add_option("scenario", scenario,
+                  "Scenario YAML (default: the built-in static IPAS example of Sec. 6.1.1)");
   run->add_option("--out", out, "Record directory (default runs/<name>-<time>-s<seed>)");
-  run->add_option("--seed", seed, "Mission (measurement-noise) seed, overrides the scenario's")
+  run->add_option("--seed", seed,
+                  "Mission seed (measurement noise; IPAST also the field's process noise), "
+                  "overrides the scenario's")
       ->check(CLI::NonNegativeNumber);
-  run->add_flag("--quiet", quiet, "No per-iteration lines");
+  run->add_flag("--quiet", quiet, "No per-iteration or per-plan lines, no live progress line");
   run->add_flag("--no-plot", no_plot, "Do not draw figures");
   std::string engine = "dist";
   int domain = -1;
   run->add_option("--engine", engine, "dist (default): every node its own process over Fast DDS; "
                                       "inproc: the same nodes in one process")
       ->check(CLI::IsMember({"inproc", "dist"}));
-  run->add_option("--domain", domain, "DDS domain id for --engine dist (default from the pid)")
+  run->add_option("--domain", domain,
+                  "DDS domain id for --engine dist (default: the scenario's deployment.domain, "
+                  "else 1 + pid mod 100)")
       ->check(CLI::Range(0, 232));
   double realtime = 0.0;
   run->add_option("--realtime", realtime,
-                  "Realtime mode (SPEC 4.2) with this factor, simulated s per wall s (IPAST, "
-                  "--engine dist): ticks on a wall-clock timer, nobody waits, not deterministic")
+                  "Realtime mode with this factor, simulated s per wall s (--engine dist; IPAST "
+                  "with estimation.mode centralized, no actor restarts): ticks on a wall-clock "
+                  "timer, nobody waits, not deterministic (default: lockstep)")
       ->check(CLI::PositiveNumber);
   double start_delay = 0.0;
   run->add_option("--start-delay", start_delay,
@@ -127,7 +139,9 @@ int main(int argc, char** argv) {
   double launch_timeout = 300.0, launch_wait = 0.0, launch_realtime = 0.0, launch_delay = 0.0;
   bool launch_quiet = false, launch_no_plot = false;
   CLI::App* launch = app.add_subcommand(
-      "launch", "Start one deployment host's processes of a distributed mission (SPEC 4.5)");
+      "launch", "Start one deployment host's processes of a distributed mission (the "
+                "scenario's deployment section); the host with field_sim and actor writes the "
+                "record");
   launch->add_option("--host", launch_host, "Deployment host to run (deployment.hosts.NAME)")
       ->required();
   launch->add_option("scenario", launch_scenario, "Scenario YAML with a deployment section")
@@ -136,43 +150,50 @@ int main(int argc, char** argv) {
                                           "-<host> on hosts that do not assemble the record)");
   launch->add_option("--domain", launch_domain, "DDS domain id (default deployment.domain, else 0)")
       ->check(CLI::Range(0, 232));
-  launch->add_option("--timeout", launch_timeout, "Bound on the whole mission (s); stragglers are "
-                                                  "killed")
+  launch->add_option("--timeout", launch_timeout, "Bound on the whole mission (s, default 300); "
+                                                  "stragglers are killed")
       ->check(CLI::PositiveNumber);
   launch->add_option("--wait", launch_wait, "Each process's bound on a wait for a peer (s; default "
                                             "the processes' own, 20 s); hosts started further "
                                             "apart need more")
       ->check(CLI::PositiveNumber);
-  launch->add_option("--realtime", launch_realtime, "Realtime mode with this factor (IPAST)")
+  launch->add_option("--realtime", launch_realtime,
+                     "Realtime mode with this factor (IPAST with estimation.mode centralized, no "
+                     "actor restarts; default: lockstep)")
       ->check(CLI::PositiveNumber);
   launch->add_option("--start-delay", launch_delay,
                      "On the field simulator's host: hold tick 0 this many seconds once every "
                      "process has matched (below --wait)")
       ->check(CLI::NonNegativeNumber);
-  launch->add_flag("--quiet", launch_quiet, "No per-plan lines");
+  launch->add_flag("--quiet", launch_quiet, "No per-plan lines, no live progress line");
   launch->add_flag("--no-plot", launch_no_plot, "Do not draw figures");
 
   std::string vfile;
-  CLI::App* validate = app.add_subcommand("validate", "Check a scenario; exit 2 if it is refused");
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check a scenario; exit 2 if it is refused, naming the key's YAML path");
   validate->add_option("scenario", vfile, "Scenario YAML")->required();
 
-  CLI::App* study = app.add_subcommand("study", "Run a Monte Carlo study");
+  CLI::App* study =
+      app.add_subcommand("study", "Run a study of the dissertation's chapter 6 (in process)");
   study->require_subcommand(1);
   ipas::study::StaticStudyOptions so;
   bool quick = false, no_progress = false, study_no_plot = false;
   std::string np_list, ns_list;
   CLI::App* st = study->add_subcommand(
-      "static", "Secs. 6.1.2-6.1.3: IPAS vs frame potential, greedy MMSE, random");
+      "static", "Secs. 6.1.2-6.1.3: IPAS vs frame potential, greedy MMSE, random (and, with "
+                "--with-mi, mutual information)");
   st->add_flag("--quick", quick, "A subset (N_P 9,36,81; N_S 1,2,5,10,30,60; 20 fields)");
-  st->add_option("--reps", so.reps, "Random fields per (N_P, N_S) cell")->check(CLI::PositiveNumber);
+  st->add_option("--reps", so.reps, "Random fields per (N_P, N_S) cell (default 100)")
+      ->check(CLI::PositiveNumber);
   st->add_option("--np", np_list, "N_P values, e.g. 4,9,16 (perfect squares)");
   st->add_option("--ns", ns_list, "N_S values, e.g. 1-90 or 1,2,5");
-  st->add_option("--seed", so.seed, "Study seed");
-  st->add_option("--lambda-1", so.lambda_1, "Stop-threshold constant lambda_1 (Fig. 6.5: 1.2)")
+  st->add_option("--seed", so.seed, "Study seed (default 2024)");
+  st->add_option("--lambda-1", so.lambda_1,
+                 "Stop-threshold constant lambda_1 (default 5; Fig. 6.5: 1.2)")
       ->check(CLI::Range(1.0, 1e6));
-  st->add_option("--max-iterations", so.max_iterations, "IPAS iteration cap")
+  st->add_option("--max-iterations", so.max_iterations, "IPAS iteration cap (default 30)")
       ->check(CLI::Range(1, 100000));
-  st->add_option("--threads", so.threads, "Worker threads (0: every core)");
+  st->add_option("--threads", so.threads, "Worker threads (default 0: every core)");
   st->add_option("--out", so.out_dir, "Output directory (default runs/study-static-<time>)");
   st->add_flag("--with-mi", so.with_mutual_info, "Add the lazy-greedy mutual-information baseline");
   st->add_flag("--no-progress", no_progress, "No progress bar");
@@ -187,10 +208,15 @@ int main(int argc, char** argv) {
 
   int mon_domain = 0, mon_every = 100;
   double mon_idle = 30.0;
-  CLI::App* mon = app.add_subcommand("monitor", "Live, read-only view of a mission on a DDS domain");
+  CLI::App* mon = app.add_subcommand(
+      "monitor", "Live, read-only view of a mission on a DDS domain: plans, progress and the stop "
+                 "tick (exit 0 there). A lockstep mission can be over before a monitor discovers "
+                 "it: start it with run --start-delay");
   mon->add_option("--domain", mon_domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
-  mon->add_option("--idle", mon_idle, "Give up after this many seconds without traffic");
-  mon->add_option("--every", mon_every, "Print a progress line every N ticks (0: never)");
+  mon->add_option("--idle", mon_idle,
+                  "Give up (exit 1) after this many seconds without traffic (default 30)");
+  mon->add_option("--every", mon_every,
+                  "Print a progress line every N ticks (default 100; 0: never)");
   std::string mon_security;
   mon->add_option("--security", mon_security,
                   "DDS-Security credentials directory (tools/make_security DIR): join a secured "
