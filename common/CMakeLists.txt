@@ -19,7 +19,11 @@ add_library(ipas_core STATIC
   ipas/ipas.cc
   ipas/mission.cc
   ipas/baselines.cc
-  ipas/ipast.cc
+  ipas/ipast_ticks.cc
+  ipas/field_node.cc
+  ipas/sensor_node.cc
+  ipas/actor_node.cc
+  ipas/ipast_result.cc
   ipas/static_nodes.cc
   ipas/validate.cc
   ipas/actor_journal.cc

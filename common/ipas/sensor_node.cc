@@ -1,0 +1,46 @@
+#include "ipas/sensor_node.h"
+
+namespace ipas {
+
+SensorNode::SensorNode(int id, int vertex, int assigned_basis, double noise_std, int m_ticks,
+                       std::uint64_t seed)
+    : id_(id),
+      vertex_(vertex),
+      assigned_(assigned_basis),
+      noise_std_(noise_std),
+      m_ticks_(m_ticks),
+      rng_(util::MixSeed({seed, 0x5E25, static_cast<std::uint64_t>(id)})) {}
+
+void SensorNode::OnCommand(const SensorCommand& c) {
+  stood_down_ = c.target_vertex == kStandDown;
+  if (!stood_down_) vertex_ = c.target_vertex;
+  assigned_ = stood_down_ ? -1 : c.assigned_basis;
+  arrive_tick_ = c.arrive_tick;
+}
+
+bool SensorNode::Measures(int tick) const {
+  return !stood_down_ && tick >= arrive_tick_ && tick % m_ticks_ == 0;
+}
+
+SensorReport SensorNode::Report(int tick, double true_threat) {
+  SensorReport r;
+  r.sensor_id = id_;
+  r.seq = reports_++;
+  r.tick = tick;
+  r.vertex = vertex_;
+  r.assigned_basis = assigned_;
+  if (stood_down_) {
+    r.state = SensorState::kIdle;
+  } else if (tick < arrive_tick_) {
+    r.state = SensorState::kMoving;
+  } else if (Measures(tick)) {
+    r.state = SensorState::kMeasuring;
+    r.has_measurement = true;
+    r.z = true_threat + noise_std_ * rng_.Normal();
+  } else {
+    r.state = SensorState::kIdle;
+  }
+  return r;
+}
+
+}  // namespace ipas

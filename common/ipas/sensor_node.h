@@ -1,0 +1,34 @@
+// A sensor node: where it is, which basis it serves, when it measures, and its report with its
+// own measurement noise stream.
+#pragma once
+
+#include <cstdint>
+
+#include "ipas/ipast_messages.h"
+#include "util/rng.h"
+
+namespace ipas {
+
+class SensorNode {
+ public:
+  SensorNode(int id, int vertex, int assigned_basis, double noise_std, int m_ticks,
+             std::uint64_t seed);
+  int id() const { return id_; }
+  int vertex() const { return vertex_; }
+  void OnCommand(const SensorCommand& c);
+  // Whether it measures at this tick (on station, not stood down, and on the dt_m grid).
+  bool Measures(int tick) const;
+  // The report of this tick; `true_threat` is the field's c at vertex() when Measures(tick).
+  SensorReport Report(int tick, double true_threat);
+
+ private:
+  int id_, vertex_, assigned_;
+  double noise_std_;
+  int m_ticks_;
+  int arrive_tick_ = 0;
+  bool stood_down_ = false;
+  int reports_ = 0;  // the next report's seq
+  util::Rng rng_;
+};
+
+}  // namespace ipas
