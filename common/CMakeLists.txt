@@ -13,6 +13,11 @@ add_library(ipas_core STATIC
   estimation/actor_estimator.cc
   planning/graph_search.cc
   planning/time_expanded.cc
+  planning/time_expanded_setup.cc
+  planning/time_expanded_pruning.cc
+  planning/time_expanded_dp.cc
+  planning/time_expanded_astar.cc
+  planning/time_expanded_durations.cc
   planning/multires.cc
   planning/no_wait_graph.cc
   ipas/problem.cc

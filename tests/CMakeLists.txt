@@ -36,6 +36,9 @@ add_test(NAME cli.dist_modes
 set_tests_properties(cli.dist_modes PROPERTIES LABELS "integration" TIMEOUT 120
                      ENVIRONMENT IPAS_TEST_DOMAIN=114 RESOURCE_LOCK dds_shm)
 ipas_add_test(planning/time_expanded_test.cpp)
+ipas_add_test(planning/time_expanded_dp_test.cpp)
+ipas_add_test(planning/time_expanded_astar_test.cpp)
+ipas_add_test(planning/time_expanded_pruning_test.cpp)
 ipas_add_test(planning/multires_test.cpp)
 ipas_add_test(field/moving_peaks_test.cpp)
 ipas_add_test(field/dynamics_test.cpp)

@@ -1,4 +1,4 @@
-// Planners on the time-expanded graph G x T of Sec. 3.3 (SPEC 3.8): every edge advances time by
+// Planners on the time-expanded graph G x T of Sec. 3.3: every edge advances time by
 // one step t_step, so the product graph is a DAG. Exact layer-by-layer dynamic programme with
 // and without waiting (the reference), A* with admissible heuristics, and the local no-wait
 // pruning (3.9) in strict and loose forms, an approximation whose loss is reported.

@@ -1,214 +1,27 @@
+// PlanTimeExpanded's contract, the same for every planner (no-wait search, the window, invalid
+// input, the trivial plan, repeatability, a hand-checked wait), and the waiting-cost policies and
+// path cost of time_expanded.cc.
 #include "planning/time_expanded.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
+#include <cstddef>
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "field/moving_peaks.h"
+#include <Eigen/Core>
+
+#include "field/grid.h"
 #include "util/rng.h"
+#include "time_expanded_testing.h"
 
 namespace ipas::planning {
 namespace {
 
-constexpr double kCostTol = 1e-9;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The waiting cost of Fig. 3.1's policies, written out here independently of WaitCost::Cost.
-double ReferenceWait(const WaitCost& w, int vertex, int layer, int waited) {
-  switch (w.kind) {
-    case WaitCost::Kind::kConstant:
-      return w.alpha_w;
-    case WaitCost::Kind::kLocation:
-      return w.per_vertex[vertex];
-    case WaitCost::Kind::kTime:
-      return w.per_layer[layer];
-    case WaitCost::Kind::kDuration:
-      if (w.shape == WaitCost::Shape::kLinear) return w.alpha_w * waited;
-      if (w.shape == WaitCost::Shape::kConcave) return w.alpha_w * std::sqrt(double(waited));
-      return w.alpha_w * waited * waited;
-  }
-  return kInf;
-}
-
-enum class BrutePrune { kNone, kStrict, kLoose };
-
-// (3.9) for waiting at k from layer j to j+1 with cost alpha_w, then moving to l.
-bool NoWaitConditionHolds(const Eigen::MatrixXd& c, double alpha_w, int k, int l, int j) {
-  return alpha_w + c(j + 1, k) + c(j + 2, l) - c(j + 1, l) >= 0.0;
-}
-
-// Minimum (3.2) cost over every space-time path from (start, 0) that ends at its first arrival
-// at the goal, by enumerating all of them. With a prune rule, a wait at (k, j) is allowed only
-// where the rule does not forbid it (a wait that cannot be followed by a move is forbidden).
-double BruteForceMinimum(const TimeExpandedProblem& p, BrutePrune prune, long* paths) {
-  const field::Grid& g = *p.grid;
-  const Eigen::MatrixXd& c = *p.threat;
-  const int n_layers = static_cast<int>(c.rows());
-  if (p.start == p.goal) return 0.0;
-  double best = kInf;
-  std::function<void(int, int, int, double)> dfs = [&](int v, int j, int waited, double cost) {
-    if (j > 0 && v == p.goal) {
-      ++*paths;
-      best = std::min(best, cost);
-      return;
-    }
-    if (j == n_layers - 1) return;
-    std::array<int, 4> nb;
-    const int k = g.Neighbours(v, nb);
-    if (p.allow_wait) {
-      const double wc = ReferenceWait(p.wait, v, j + 1, waited + 1);
-      bool allowed = true;
-      if (prune != BrutePrune::kNone) {
-        if (j + 2 > n_layers - 1) {
-          allowed = false;
-        } else {
-          bool any = false, all = true;
-          for (int i = 0; i < k; ++i) {
-            const bool holds = NoWaitConditionHolds(c, wc, v, nb[i], j);
-            any = any || holds;
-            all = all && holds;
-          }
-          allowed = prune == BrutePrune::kStrict ? !any : !all;
-        }
-      }
-      if (allowed) dfs(v, j + 1, waited + 1, cost + c(j + 1, v) + wc);
-    }
-    for (int i = 0; i < k; ++i) dfs(nb[i], j + 1, 0, cost + c(j + 1, nb[i]) + p.alpha_m);
-  };
-  dfs(p.start, 0, 0, 0.0);
-  return best;
-}
-
-WaitCost RandomPolicy(int which, int n, int n_layers, util::Rng& rng) {
-  WaitCost w;
-  w.alpha_w = rng.Uniform(0.0, 0.5);
-  switch (which) {
-    case 0:
-      w.kind = WaitCost::Kind::kConstant;
-      break;
-    case 1:
-      w.kind = WaitCost::Kind::kLocation;
-      w.per_vertex.resize(n);
-      for (int v = 0; v < n; ++v) w.per_vertex[v] = rng.Uniform(0.0, 0.5);
-      break;
-    case 2:
-      w.kind = WaitCost::Kind::kTime;
-      w.per_layer.resize(n_layers);
-      for (double& x : w.per_layer) x = rng.Uniform(0.0, 0.5);
-      break;
-    default:
-      w.kind = WaitCost::Kind::kDuration;
-      w.shape = which == 3   ? WaitCost::Shape::kLinear
-                : which == 4 ? WaitCost::Shape::kConcave
-                             : WaitCost::Shape::kConvex;
-      break;
-  }
-  return w;
-}
-constexpr int kPolicies = 6;
-const char* PolicyName(int which) {
-  static const char* names[] = {"constant",        "location",         "time",
-                                "duration-linear", "duration-concave", "duration-convex"};
-  return names[which];
-}
-
-// A threat table with a random level per vertex and a random trend in time, so that waiting
-// pays on a good share of instances. Fading tables fall steeply everywhere until they reach 0,
-// where (3.9) fails for every neighbour at once and even the strict pruning keeps waits.
-Eigen::MatrixXd RandomThreat(int n, int n_layers, util::Rng& rng, bool fading = false) {
-  Eigen::MatrixXd c(n_layers, n);
-  for (int v = 0; v < n; ++v) {
-    if (fading) {
-      const double base = rng.Uniform(0.0, 4.0), slope = rng.Uniform(0.3, 1.0);
-      for (int j = 0; j < n_layers; ++j) c(j, v) = std::max(0.0, base - slope * j);
-      continue;
-    }
-    const double base = rng.Uniform(0.0, 2.0), slope = rng.Uniform(-0.5, 0.3);
-    for (int j = 0; j < n_layers; ++j)
-      c(j, v) = std::max(0.0, base + slope * j + rng.Uniform(0.0, 0.3));
-  }
-  return c;
-}
-
-struct Instance {
-  std::unique_ptr<field::Grid> grid;
-  Eigen::MatrixXd threat;
-  TimeExpandedProblem problem;
-};
-
-// The problem points into the instance, so instances are built in place.
-void MakeInstance(Instance* in, int n_r, int n_layers, int policy, util::Rng& rng,
-                  bool fading = false) {
-  in->grid = std::make_unique<field::Grid>(n_r);
-  const int n = in->grid->size();
-  in->threat = RandomThreat(n, n_layers, rng, fading);
-  TimeExpandedProblem& p = in->problem;
-  p.grid = in->grid.get();
-  p.threat = &in->threat;
-  p.start = static_cast<int>(rng.Below(n));
-  p.goal = static_cast<int>(rng.Below(n));
-  p.alpha_m = rng.Uniform(0.0, 1.0);
-  p.wait = RandomPolicy(policy, n, n_layers, rng);
-  p.allow_wait = true;
-}
-
-// Checks what every returned path must satisfy: it starts at the start at layer 0, takes unit
-// steps or waits, ends at its first arrival at the goal, and its reported cost and wait count
-// are those of its vertices.
-void ExpectWellFormed(const TimeExpandedProblem& p, const TimedPath& r, const std::string& what) {
-  ASSERT_EQ(r.status, PlannerStatus::kExactSolution) << what;
-  ASSERT_EQ(static_cast<int>(r.vertices.size()), r.arrival_layer + 1) << what;
-  EXPECT_EQ(r.vertices.front(), p.start) << what;
-  EXPECT_EQ(r.vertices.back(), p.goal) << what;
-  int waits = 0;
-  for (std::size_t j = 1; j < r.vertices.size(); ++j) {
-    EXPECT_NE(r.vertices[j - 1], p.goal) << what << ": the path passes the goal at layer " << j - 1;
-    const int steps = p.grid->ManhattanSteps(r.vertices[j - 1], r.vertices[j]);
-    EXPECT_LE(steps, 1) << what;
-    waits += steps == 0;
-  }
-  EXPECT_EQ(r.waits, waits) << what;
-  if (!p.allow_wait) {
-    EXPECT_EQ(waits, 0) << what;
-  }
-  EXPECT_NEAR(TimedPathCost(p, r.vertices), r.cost, kCostTol) << what;
-  EXPECT_GT(r.expanded, 0) << what;
-}
-
-TEST(TimeExpandedPlanner, DynamicProgrammeEqualsBruteForceEnumerationForEveryWaitingPolicy) {
-  util::Rng rng(11);
-  int with_path = 0, without_path = 0, waiting_helped = 0;
-  for (int policy = 0; policy < kPolicies; ++policy) {
-    for (int trial = 0; trial < 40; ++trial) {
-      Instance in;
-      MakeInstance(&in, 3, 4 + trial % 3, policy, rng, /*fading=*/trial % 2 == 1);
-      const TimeExpandedProblem& p = in.problem;
-      long paths = 0;
-      const double brute = BruteForceMinimum(p, BrutePrune::kNone, &paths);
-      const TimedPath r = PlanTimeExpanded(p, TimedPlanner::kDynamicProgramme);
-      const std::string what = std::string(PolicyName(policy)) + " trial " + std::to_string(trial);
-      if (brute == kInf) {
-        EXPECT_EQ(r.status, PlannerStatus::kNoPathInWindow) << what;
-        ++without_path;
-        continue;
-      }
-      ++with_path;
-      ExpectWellFormed(p, r, what);
-      EXPECT_NEAR(r.cost, brute, kCostTol) << what << " (" << paths << " paths enumerated)";
-      TimeExpandedProblem nw = p;
-      nw.allow_wait = false;
-      long nw_paths = 0;
-      waiting_helped += BruteForceMinimum(nw, BrutePrune::kNone, &nw_paths) > brute + kCostTol;
-    }
-  }
-  EXPECT_GT(with_path, 150);
-  EXPECT_GT(without_path, 0);     // some corners are more steps apart than the window allows
-  EXPECT_GT(waiting_helped, 20);  // the instances exercise the waiting edges
-}
+using namespace time_expanded_testing;
 
 TEST(TimeExpandedPlanner, NoWaitPlansEqualBruteForceEnumerationOfNoWaitPaths) {
   util::Rng rng(12);
@@ -233,116 +46,6 @@ TEST(TimeExpandedPlanner, NoWaitPlansEqualBruteForceEnumerationOfNoWaitPaths) {
       }
     }
   }
-}
-
-TEST(TimeExpandedPlanner, AStarWithEitherHeuristicReturnsTheDynamicProgrammeCost) {
-  util::Rng rng(13);
-  int solved = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const int n_r = 3 + static_cast<int>(rng.Below(6));
-    const int min_layers = 2 * (n_r - 1) + 1;
-    const int n_layers = min_layers + static_cast<int>(rng.Below(2 * min_layers));
-    Instance in;
-    MakeInstance(&in, n_r, n_layers, trial % kPolicies, rng);
-    in.problem.allow_wait = trial % 5 != 0;
-    const TimeExpandedProblem& p = in.problem;
-    const TimedPath dp = PlanTimeExpanded(p, TimedPlanner::kDynamicProgramme);
-    ASSERT_EQ(dp.status, PlannerStatus::kExactSolution);
-    ++solved;
-    for (TimedPlanner planner : {TimedPlanner::kAStar, TimedPlanner::kAStarEuclidean}) {
-      const TimedPath r = PlanTimeExpanded(p, planner);
-      const std::string what = "trial " + std::to_string(trial) + " " +
-                               PolicyName(trial % kPolicies) + " planner " +
-                               std::to_string(int(planner));
-      ExpectWellFormed(p, r, what);
-      EXPECT_NEAR(r.cost, dp.cost, kCostTol) << what;
-    }
-  }
-  EXPECT_EQ(solved, 300);
-}
-
-TEST(TimeExpandedPlanner, AStarReturnsTheDynamicProgrammeCostOnTheStudyField) {
-  // One Sec. 6.2.1 instance at full size: 40 x 40 grid, 196 layers.
-  field::Grid grid(40, -10.0, 10.0);
-  const int n_layers = static_cast<int>(std::floor(100.0 / grid.delta() + 1e-9)) + 1;
-  ASSERT_EQ(n_layers, 196);
-  Eigen::MatrixXd c =
-      field::MovingPeaksField::Random(20, -10.0, 10.0, 5).Sample(grid, 0.0, grid.delta(), n_layers);
-  field::RescaleTo(c, 0.05, 1.0);
-  TimeExpandedProblem p;
-  p.grid = &grid;
-  p.threat = &c;
-  p.start = 0;
-  p.goal = grid.size() - 1;
-  p.alpha_m = 0.3;
-  p.wait.alpha_w = 0.05;
-  const TimedPath dp = PlanTimeExpanded(p, TimedPlanner::kDynamicProgramme);
-  ExpectWellFormed(p, dp, "dp");
-  for (TimedPlanner planner : {TimedPlanner::kAStar, TimedPlanner::kAStarEuclidean}) {
-    const TimedPath r = PlanTimeExpanded(p, planner);
-    ExpectWellFormed(p, r, "astar");
-    EXPECT_NEAR(r.cost, dp.cost, kCostTol);
-    EXPECT_LT(r.expanded, dp.expanded);
-  }
-}
-
-TEST(TimeExpandedPlanner, PrunedPlansEqualBruteForceOverThePrunedGraph) {
-  // The strict and loose rules of (3.9), enumerated independently on tiny instances.
-  util::Rng rng(14);
-  for (int trial = 0; trial < 120; ++trial) {
-    Instance in;
-    MakeInstance(&in, 3, 6, trial % kPolicies, rng, /*fading=*/trial % 2 == 1);
-    const TimeExpandedProblem& p = in.problem;
-    for (auto [planner, rule] : {std::pair{TimedPlanner::kPrunedStrict, BrutePrune::kStrict},
-                                 std::pair{TimedPlanner::kPrunedLoose, BrutePrune::kLoose}}) {
-      long paths = 0;
-      const double brute = BruteForceMinimum(p, rule, &paths);
-      const TimedPath r = PlanTimeExpanded(p, planner);
-      const std::string what = "trial " + std::to_string(trial) + " planner " +
-                               std::to_string(int(planner)) + " " + PolicyName(trial % kPolicies);
-      if (brute == kInf) {
-        EXPECT_EQ(r.status, PlannerStatus::kNoPathInWindow) << what;
-      } else {
-        ExpectWellFormed(p, r, what);
-        EXPECT_NEAR(r.cost, brute, kCostTol) << what;
-      }
-    }
-  }
-}
-
-TEST(TimeExpandedPlanner, PruningNeverBeatsTheOptimumAndLosesItOnSomeInstances) {
-  util::Rng rng(15);
-  int strict_optimal = 0, strict_lost = 0, loose_optimal = 0, loose_lost = 0;
-  for (int trial = 0; trial < 200; ++trial) {
-    Instance in;
-    MakeInstance(&in, 5, 16, trial % kPolicies, rng, /*fading=*/trial % 2 == 1);
-    TimeExpandedProblem& p = in.problem;
-    p.start = 0;
-    p.goal = in.grid->size() - 1;
-    const double optimum = PlanTimeExpanded(p, TimedPlanner::kDynamicProgramme).cost;
-    const TimedPath strict = PlanTimeExpanded(p, TimedPlanner::kPrunedStrict);
-    const TimedPath loose = PlanTimeExpanded(p, TimedPlanner::kPrunedLoose);
-    TimeExpandedProblem nw = p;
-    nw.allow_wait = false;
-    const double no_wait = PlanTimeExpanded(nw, TimedPlanner::kDynamicProgramme).cost;
-    ExpectWellFormed(p, strict, "strict");
-    ExpectWellFormed(p, loose, "loose");
-    // Loose prunes a subset of the strict rule's wait edges, and neither prunes moves:
-    // J* <= J_loose <= J_strict <= J_nw.
-    EXPECT_GE(loose.cost, optimum - kCostTol) << trial;
-    EXPECT_GE(strict.cost, loose.cost - kCostTol) << trial;
-    EXPECT_LE(strict.cost, no_wait + kCostTol) << trial;
-    if (no_wait > optimum + kCostTol) {  // waiting pays here: can the pruned search find it?
-      (strict.cost > optimum + kCostTol ? strict_lost : strict_optimal)++;
-      (loose.cost > optimum + kCostTol ? loose_lost : loose_optimal)++;
-    }
-  }
-  std::printf("waiting pays on %d instances: strict finds %d, loses %d; loose finds %d, loses %d\n",
-              strict_optimal + strict_lost, strict_optimal, strict_lost, loose_optimal, loose_lost);
-  EXPECT_GT(strict_optimal, 0);
-  EXPECT_GT(strict_lost, 0);
-  EXPECT_GT(loose_optimal, 0);
-  EXPECT_GT(loose_lost, 0);
 }
 
 TEST(TimeExpandedPlanner, ReportsNoPathInWindowWhenTheGoalIsFartherThanTheLayers) {
