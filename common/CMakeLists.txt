@@ -19,6 +19,9 @@ add_library(ipas_core STATIC
   planning/time_expanded_astar.cc
   planning/time_expanded_durations.cc
   planning/multires.cc
+  planning/multires_transform.cc
+  planning/multires_decomposition.cc
+  planning/multires_cell_graph.cc
   planning/no_wait_graph.cc
   ipas/problem.cc
   ipas/ipas.cc

@@ -1,3 +1,5 @@
+// The receding-horizon loop (multires.cc) against exact uniform-resolution optima, with and
+// without the bypass, and its handling of tight deadlines and invalid input.
 #include "planning/multires.h"
 
 #include <gtest/gtest.h>
@@ -5,28 +7,24 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <limits>
-#include <set>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "field/grid.h"
 #include "planning/time_expanded.h"
 #include "util/rng.h"
+#include "multires_testing.h"
 
 namespace ipas::planning {
 namespace {
 
-constexpr double kCoeffTol = 1e-12;  // Haar coefficients of O(1) images
-constexpr double kFieldTol = 1e-12;  // reconstructed field values
-constexpr double kCostTol = 1e-9;    // path costs summed over tens of steps
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace multires_testing;
 
-Eigen::MatrixXd RandomImage(int n, util::Rng& rng) {
-  Eigen::MatrixXd m(n, n);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) m(r, c) = rng.Uniform(-1.0, 2.0);
-  return m;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // threat(j, v) uniform in [lo, hi].
 Eigen::MatrixXd RandomThreat(int n_layers, int n_vertices, util::Rng& rng, double lo = 0.05,
@@ -35,24 +33,6 @@ Eigen::MatrixXd RandomThreat(int n_layers, int n_vertices, util::Rng& rng, doubl
   for (int j = 0; j < n_layers; ++j)
     for (int v = 0; v < n_vertices; ++v) t(j, v) = rng.Uniform(lo, hi);
   return t;
-}
-
-// Wait cost of the `waited`-th consecutive waiting step, written out independently of
-// WaitCost::Cost for the two policies used here.
-struct WaitModel {
-  bool duration = false;  // false: constant alpha_w; true: alpha_w * waited (linear)
-  double alpha_w = 0.0;
-  double operator()(int waited) const { return duration ? alpha_w * waited : alpha_w; }
-};
-
-WaitCost ToWaitCost(const WaitModel& m) {
-  WaitCost w;
-  w.alpha_w = m.alpha_w;
-  if (m.duration) {
-    w.kind = WaitCost::Kind::kDuration;
-    w.shape = WaitCost::Shape::kLinear;
-  }
-  return w;
 }
 
 // Exact uniform-resolution optimum of (3.2) on G x T by a DP over (vertex, layer, consecutive
@@ -128,8 +108,6 @@ double ExecutedCost(const field::Grid& g, const Eigen::MatrixXd& threat,
   return cost;
 }
 
-std::vector<int> WholeGridWindow(int depth) { return std::vector<int>(depth, 1 << depth); }
-
 // A bright disc between start and goal that fades (waiting pays), with a small tilt so that no
 // two paths tie exactly (the disc alone is symmetric about the diagonal).
 Eigen::MatrixXd FadingCentreThreat(int n, int n_layers, double fade_layers) {
@@ -161,196 +139,6 @@ Eigen::MatrixXd FadingBarrierThreat(int n, int n_layers, double fade_layers) {
     }
   }
   return t;
-}
-
-TEST(MultiresHaarTransform, TwoByTwoMatchesClosedForm) {
-  Eigen::MatrixXd m(2, 2);
-  m << 1.0, 2.0, 3.0, 5.0;  // a, b / c', d
-  const Eigen::MatrixXd t = HaarForward(m, 1);
-  EXPECT_NEAR(t(0, 0), (1 + 2 + 3 + 5) / 2.0, kCoeffTol);
-  EXPECT_NEAR(t(0, 1), (1 - 2 + 3 - 5) / 2.0, kCoeffTol);
-  EXPECT_NEAR(t(1, 0), (1 + 2 - 3 - 5) / 2.0, kCoeffTol);
-  EXPECT_NEAR(t(1, 1), (1 - 2 - 3 + 5) / 2.0, kCoeffTol);
-}
-
-TEST(MultiresHaarTransform, FourByFourColumnRampMatchesHandComputation) {
-  // image(r, c) = c. Level 1: approximations 4C + 1, column details -1, others 0; level 2 on
-  // [[1, 5], [1, 5]]: approximation 6, column detail -4.
-  Eigen::MatrixXd m(4, 4);
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = c;
-  Eigen::MatrixXd expected(4, 4);
-  expected << 6, -4, -1, -1,  //
-      0, 0, -1, -1,           //
-      0, 0, 0, 0,             //
-      0, 0, 0, 0;
-  EXPECT_TRUE(HaarForward(m, 2).isApprox(expected, kCoeffTol))
-      << HaarForward(m, 2);
-  Eigen::MatrixXd one(4, 4);
-  one << 1, 5, -1, -1,  //
-      1, 5, -1, -1,     //
-      0, 0, 0, 0,       //
-      0, 0, 0, 0;
-  EXPECT_TRUE(HaarForward(m, 1).isApprox(one, kCoeffTol)) << HaarForward(m, 1);
-}
-
-TEST(MultiresHaarTransform, ConstantImageHasOnlyTheApproximationCoefficient) {
-  const Eigen::MatrixXd m = Eigen::MatrixXd::Constant(8, 8, 0.7);
-  const Eigen::MatrixXd t = HaarForward(m, 3);
-  EXPECT_NEAR(t(0, 0), 0.7 * 8.0, kCoeffTol);  // sum / sqrt(64)
-  EXPECT_NEAR(t.cwiseAbs().sum() - std::abs(t(0, 0)), 0.0, kCoeffTol);
-}
-
-TEST(MultiresHaarTransform, ReconstructsPerfectlyAndPreservesEnergyAtEveryDepth) {
-  util::Rng rng(7);
-  for (int n : {2, 4, 8, 16}) {
-    const Eigen::MatrixXd m = RandomImage(n, rng);
-    const int k = static_cast<int>(std::lround(std::log2(n)));
-    for (int levels = 0; levels <= k; ++levels) {
-      const Eigen::MatrixXd t = HaarForward(m, levels);
-      EXPECT_NEAR((HaarInverse(t, levels) - m).cwiseAbs().maxCoeff(), 0.0, kFieldTol)
-          << "n " << n << " levels " << levels;
-      EXPECT_NEAR(t.squaredNorm(), m.squaredNorm(), kFieldTol * m.squaredNorm());
-    }
-  }
-}
-
-TEST(MultiresHaarTransform, BasisImagesAreOrthonormal) {
-  // The inverse transforms of unit coefficient vectors are the basis images; their Gram matrix
-  // must be the identity.
-  const int n = 4;
-  std::vector<Eigen::MatrixXd> basis;
-  for (int i = 0; i < n * n; ++i) {
-    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, n);
-    e(i / n, i % n) = 1.0;
-    basis.push_back(HaarInverse(e, 2));
-  }
-  for (int a = 0; a < n * n; ++a)
-    for (int b = 0; b < n * n; ++b)
-      EXPECT_NEAR(basis[a].cwiseProduct(basis[b]).sum(), a == b ? 1.0 : 0.0, kCoeffTol);
-}
-
-TEST(MultiresHaarTransform, RefusesNonDyadicInput) {
-  EXPECT_THROW(HaarForward(Eigen::MatrixXd::Zero(6, 6), 1), std::invalid_argument);
-  EXPECT_THROW(HaarForward(Eigen::MatrixXd::Zero(4, 4), 3), std::invalid_argument);
-  EXPECT_THROW(HaarInverse(Eigen::MatrixXd::Zero(4, 8), 1), std::invalid_argument);
-}
-
-// Fine vertices inside the kept level-1 blocks, computed from (4.6) directly.
-bool InFinestWindow(int depth, int rho1, int vehicle, int v) {
-  const int n = 1 << depth;
-  return std::abs((v % n) / 2 - (vehicle % n) / 2) <= rho1 &&
-         std::abs((v / n) / 2 - (vehicle / n) / 2) <= rho1;
-}
-
-void ExpectValidDecomposition(const CellDecomposition& dc, int depth, int rho1, int vehicle) {
-  const int n = 1 << depth;
-  std::vector<int> covered(n * n, 0);
-  for (std::size_t i = 0; i < dc.cells.size(); ++i) {
-    const MultiresCell& c = dc.cells[i];
-    ASSERT_GE(c.q, 0);
-    ASSERT_LE(c.q, depth);
-    const int s = 1 << c.q;
-    EXPECT_EQ(c.size(), s * s);  // a power of 4
-    ASSERT_LE((c.k + 1) * s, n);
-    ASSERT_LE((c.l + 1) * s, n);
-    for (int r = c.l * s; r < (c.l + 1) * s; ++r)
-      for (int col = c.k * s; col < (c.k + 1) * s; ++col) {
-        ++covered[r * n + col];
-        EXPECT_EQ(dc.cell_of[r * n + col], static_cast<int>(i));
-      }
-  }
-  for (int v = 0; v < n * n; ++v) {
-    EXPECT_EQ(covered[v], 1) << "fine vertex " << v;
-    const bool single = dc.cells[dc.cell_of[v]].q == 0;
-    EXPECT_EQ(single, InFinestWindow(depth, rho1, vehicle, v)) << "fine vertex " << v;
-  }
-  // (4.7) adjacency against every fine edge.
-  std::vector<std::set<int>> adj(dc.cells.size());
-  for (int v = 0; v < n * n; ++v) {
-    const int c = v % n, r = v / n;
-    if (c + 1 < n && dc.cell_of[v] != dc.cell_of[v + 1]) {
-      adj[dc.cell_of[v]].insert(dc.cell_of[v + 1]);
-      adj[dc.cell_of[v + 1]].insert(dc.cell_of[v]);
-    }
-    if (r + 1 < n && dc.cell_of[v] != dc.cell_of[v + n]) {
-      adj[dc.cell_of[v]].insert(dc.cell_of[v + n]);
-      adj[dc.cell_of[v + n]].insert(dc.cell_of[v]);
-    }
-  }
-  for (std::size_t i = 0; i < dc.cells.size(); ++i) {
-    EXPECT_EQ(std::vector<int>(adj[i].begin(), adj[i].end()), dc.neighbours[i]) << "cell " << i;
-  }
-}
-
-TEST(MultiresCellDecomposition, PartitionsTheGridWithSingleCellsExactlyInTheFinestWindow) {
-  for (int depth : {2, 3, 5}) {
-    const int n = 1 << depth;
-    for (int vehicle : {0, n * n - 1, (n / 2) * n + n / 2, 3 * n / 4 * n + 1, n - 1}) {
-      for (const std::vector<int>& window :
-           {std::vector<int>{}, std::vector<int>(depth, 0), std::vector<int>(depth, 2)}) {
-        const CellDecomposition dc = DecomposeAroundVehicle(depth, window, vehicle);
-        const int rho1 = window.empty() ? 1 : window[0];
-        ExpectValidDecomposition(dc, depth, rho1, vehicle);
-        EXPECT_EQ(dc.cells[dc.cell_of[vehicle]].q, 0);
-      }
-    }
-  }
-}
-
-TEST(MultiresCellDecomposition, DefaultWindowAtTheCentreOfA32GridHas97Cells) {
-  // Hand count with rho = 1 around fine cell (16, 16): 6x6 single cells (level-1 blocks 7..9),
-  // 36 - 9 = 27 cells of side 2 and of side 4, then level-4 blocks {0, 1}^2 hold 16 - 9 = 7
-  // cells of side 8; the four level-4 blocks cover the grid, so none of side 16.
-  const CellDecomposition dc = DecomposeAroundVehicle(5, {}, 16 * 32 + 16);
-  std::array<int, 6> per_side{};
-  for (const MultiresCell& c : dc.cells) ++per_side[c.q];
-  EXPECT_EQ(per_side, (std::array<int, 6>{36, 27, 27, 7, 0, 0}));
-}
-
-TEST(MultiresCellDecomposition, WholeGridWindowIsTheUniformGrid) {
-  const CellDecomposition dc = DecomposeAroundVehicle(4, WholeGridWindow(4), 37);
-  EXPECT_EQ(dc.cells.size(), 256u);
-  for (const MultiresCell& c : dc.cells) EXPECT_EQ(c.q, 0);
-}
-
-TEST(MultiresApproximation, EqualsTheFieldInTheFinestWindowAndIsConstantOnCells) {
-  util::Rng rng(11);
-  const int depth = 5, n = 1 << depth;
-  for (const std::vector<int>& window :
-       {std::vector<int>{}, std::vector<int>{2, 1, 1, 1, 1}, std::vector<int>{3, 0, 0, 1, 0}}) {
-    for (int vehicle : {5 * n + 9, 0, n * n - 1}) {
-      const Eigen::MatrixXd image = RandomImage(n, rng);
-      const Eigen::MatrixXd approx = VehicleCentricApproximation(image, window, vehicle);
-      const CellDecomposition dc = DecomposeAroundVehicle(depth, window, vehicle);
-      const std::vector<double> fast = CellIntensities(dc, window, vehicle, image);
-      const int rho1 = window.empty() ? 1 : window[0];
-      const bool nested = window.empty() || window[1] >= (window[0] + 1) / 2;
-      for (int v = 0; v < n * n; ++v) {
-        const int r = v / n, c = v % n;
-        // (c) exact inside the finest window (when every coarser window contains it).
-        if (nested && InFinestWindow(depth, rho1, vehicle, v)) {
-          EXPECT_NEAR(approx(r, c), image(r, c), kFieldTol) << "vertex " << v;
-        }
-        // Constant on each cell, and the planner's fast value is that constant.
-        EXPECT_NEAR(approx(r, c), fast[dc.cell_of[v]], kFieldTol)
-            << "vertex " << v << " window size " << window.size();
-      }
-    }
-  }
-}
-
-TEST(MultiresApproximation, CoarseCellsCarryTheBlockMeanForTheDefaultWindow) {
-  util::Rng rng(3);
-  const int depth = 4, n = 16, vehicle = 2 * n + 13;
-  const Eigen::MatrixXd image = RandomImage(n, rng);
-  const Eigen::MatrixXd approx = VehicleCentricApproximation(image, {}, vehicle);
-  const CellDecomposition dc = DecomposeAroundVehicle(depth, {}, vehicle);
-  for (const MultiresCell& cell : dc.cells) {
-    const int s = cell.side();
-    const double mean = image.block(cell.l * s, cell.k * s, s, s).mean();
-    EXPECT_NEAR(approx(cell.l * s, cell.k * s), mean, kFieldTol);
-  }
 }
 
 struct Case {
@@ -489,65 +277,6 @@ TEST(MultiresolutionPlanner, BypassExecutesTheSamePathWithFewerSearchesWhenTheVe
       }
     }
   }
-}
-
-// D = 2, window rho = 0: around fine vertex 0 the cells are the four single cells of block
-// (0, 0) and the three 2x2 blocks (1, 0), (0, 1), (1, 1); the goal 15 lies in block (1, 1).
-class MultiresTwoLevelCellGraph : public ::testing::Test {
- protected:
-  const std::vector<int> window{0, 0};
-  const CellDecomposition dc = DecomposeAroundVehicle(2, window, 0);
-  MultiresOptions options;
-  void SetUp() override {
-    options.depth = 2;
-    options.alpha_m = 0.1;
-  }
-  int CellOf(int col, int row) const { return dc.cell_of[row * 4 + col]; }
-};
-
-TEST_F(MultiresTwoLevelCellGraph, EdgeCostsAverageTheCellOverItsTraversalLayers) {
-  // GIVEN c(j, v) = 0.1 j + 0.01 col(v).
-  Eigen::MatrixXd threat(6, 16);
-  for (int j = 0; j < 6; ++j)
-    for (int v = 0; v < 16; ++v) threat(j, v) = 0.1 * j + 0.01 * (v % 4);
-  ASSERT_EQ(dc.cells.size(), 7u);
-  // WHEN planning from vertex 0 at layer 0 to vertex 15
-  const CellGraphPlan plan = PlanCellGraph(dc, window, threat, 0, 0, 0, 15, options);
-  // THEN the plan is single (0, 1) at layer 1, block (0, 1) over layers 2-3, block (1, 1) over
-  // layers 4-5, costing (0.1 + 0.1) + 4 (0.25 + 0.005 + 0.1) + 4 (0.45 + 0.025 + 0.1) = 3.92;
-  // through single (1, 0) and block (1, 0) it would cost 0.21 + 1.5 + 2.3 = 4.01.
-  ASSERT_EQ(plan.status, PlannerStatus::kExactSolution);
-  EXPECT_EQ(plan.cells, (std::vector<int>{CellOf(0, 0), CellOf(0, 1), CellOf(0, 2), CellOf(2, 2)}));
-  EXPECT_EQ(plan.layers, (std::vector<int>{0, 1, 3, 5}));
-  EXPECT_NEAR(plan.cost, 3.92, kCostTol);
-  // With the side-length scale the coarse cells weigh 2 instead of 4: 0.2 + 0.71 + 1.15.
-  const CellGraphPlan side =
-      PlanCellGraph(dc, window, threat, 0, 0, 0, 15, options, CellCostScale::kSideLength);
-  EXPECT_NEAR(side.cost, 2.06, kCostTol);
-}
-
-TEST_F(MultiresTwoLevelCellGraph, FindsNoPathWhenTheCellTimesExceedTheWindow) {
-  const Eigen::MatrixXd threat = Eigen::MatrixXd::Constant(5, 16, 0.3);  // layers 0..4 < 5
-  EXPECT_EQ(PlanCellGraph(dc, window, threat, 0, 0, 0, 15, options).status,
-            PlannerStatus::kNoPathInWindow);
-}
-
-TEST_F(MultiresTwoLevelCellGraph, WaitingCostContinuesTheExecutedWaitCount) {
-  // GIVEN every vertex but the start flares at layer 1 only, and a linear duration wait cost.
-  Eigen::MatrixXd threat = Eigen::MatrixXd::Zero(8, 16);
-  for (int v = 1; v < 16; ++v) threat(1, v) = 1.0;
-  options.wait = ToWaitCost(WaitModel{true, 0.3});
-  // WHEN the vehicle has not waited yet, waiting one layer costs 0.3 and saves 1.0:
-  // 0.3 + 0.1 + 4 (0.1) + 4 (0.1) = 1.2 against going now, 1.1 + 0.4 + 0.4 = 1.9.
-  const CellGraphPlan fresh = PlanCellGraph(dc, window, threat, 0, 0, 0, 15, options);
-  ASSERT_EQ(fresh.status, PlannerStatus::kExactSolution);
-  EXPECT_NEAR(fresh.cost, 1.2, kCostTol);
-  EXPECT_EQ(fresh.cells[1], fresh.cells[0]);
-  // WHEN it has already waited 3 layers, the next wait is the 4th and costs 1.2: it goes.
-  const CellGraphPlan tired = PlanCellGraph(dc, window, threat, 0, 0, 3, 15, options);
-  ASSERT_EQ(tired.status, PlannerStatus::kExactSolution);
-  EXPECT_NEAR(tired.cost, 1.9, kCostTol);
-  EXPECT_NE(tired.cells[1], tired.cells[0]);
 }
 
 TEST(MultiresolutionPlanner, ReportedCostIsTheTrueCostOfTheExecutedVertices) {
