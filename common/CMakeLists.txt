@@ -1,46 +1,41 @@
-# ipas::core: the pure core library (no DDS, no generated IDL code).
-add_library(ipas_core STATIC
-  field/grid.cc
-  field/basis.cc
-  field/moving_peaks.cc
-  field/dynamics.cc
-  estimation/static_estimator.cc
-  estimation/path_variance.cc
-  estimation/kalman.cc
-  estimation/consensus.cc
-  estimation/network.cc
-  estimation/consistency.cc
-  estimation/actor_estimator.cc
-  planning/graph_search.cc
-  planning/time_expanded.cc
-  planning/time_expanded_setup.cc
-  planning/time_expanded_pruning.cc
-  planning/time_expanded_dp.cc
-  planning/time_expanded_astar.cc
-  planning/time_expanded_durations.cc
-  planning/multires.cc
-  planning/multires_transform.cc
-  planning/multires_decomposition.cc
-  planning/multires_cell_graph.cc
-  planning/no_wait_graph.cc
-  ipas/problem.cc
-  ipas/ipas.cc
-  ipas/mission.cc
-  ipas/baselines.cc
-  ipas/ipast.cc
-  ipas/static_nodes.cc
-  ipas/validate.cc
-  ipas/actor_journal.cc
-  config/yaml_reader.cc
-  config/scenario.cc
-  record/run_record.cc
-  record/ipast_json.cc
-)
+# ipas::core: the pure core library (no DDS, no generated IDL code), built as one library per
+# folder in layers, each linking only the layer(s) below it:
+#   util -> field -> estimation, planning -> ipas -> config -> record
+# (estimation and planning both sit on field and do not include each other). The rule is kept by
+# the include path, not by convention: a folder's library exposes an include root under the
+# build tree that holds one symbolic link, <folder> -> common/<folder>, so "<folder>/x.h" is
+# found only by that library and the libraries that link it. A header of a higher layer is
+# simply not found ("No such file or directory"); tests/layering checks this for every layer.
+# ipas::core links every layer, for the programs and tests that use the whole core.
+
+# ipas_layer(<target>): gives <target>, the library of the folder whose CMakeLists.txt calls
+# this, its include root (PUBLIC, INTERFACE for a header-only library), C++17 and, for a
+# compiled library, the project's warnings.
+function(ipas_layer target)
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/include)
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${folder} SYMBOLIC)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${root})
+    target_compile_features(${target} INTERFACE cxx_std_17)
+  else()
+    target_include_directories(${target} PUBLIC ${root})
+    target_compile_features(${target} PUBLIC cxx_std_17)
+    target_compile_options(${target} PRIVATE ${IPAS_WARNINGS})
+  endif()
+endfunction()
+
+add_subdirectory(util)
+add_subdirectory(field)
+add_subdirectory(estimation)
+add_subdirectory(planning)
+add_subdirectory(ipas)
+add_subdirectory(config)
+add_subdirectory(record)
+
+add_library(ipas_core INTERFACE)
 add_library(ipas::core ALIAS ipas_core)
-target_include_directories(ipas_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(ipas_core PUBLIC cxx_std_17)
-target_compile_options(ipas_core PRIVATE ${IPAS_WARNINGS})
-target_link_libraries(ipas_core
-  PUBLIC Eigen3::Eigen
-  PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp Threads::Threads)
+target_link_libraries(ipas_core INTERFACE
+  ipas_util ipas_field ipas_estimation ipas_planning ipas_ipas ipas_config ipas_record)

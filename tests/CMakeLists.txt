@@ -21,6 +21,9 @@ ipas_add_test(ipas/ipas_test.cpp)
 ipas_add_test(ipas/baselines_test.cpp)
 ipas_add_test(config/scenario_test.cpp)
 
+# The include rule of each common/ library (common/CMakeLists.txt).
+add_subdirectory(layering)
+
 # End-to-end tests of the ipas program.
 foreach(case validate_refuses run_reproducible study_quick plot_run ipast_run)
   add_test(NAME cli.${case}

@@ -1,0 +1,14 @@
+# ipas_ipas: may include util/, field/, estimation/ and planning/ only.
+add_library(ipas_ipas STATIC
+  problem.cc
+  ipas.cc
+  mission.cc
+  baselines.cc
+  ipast.cc
+  static_nodes.cc
+  validate.cc
+  actor_journal.cc
+)
+add_library(ipas::ipas ALIAS ipas_ipas)
+ipas_layer(ipas_ipas)
+target_link_libraries(ipas_ipas PUBLIC ipas_estimation ipas_planning nlohmann_json::nlohmann_json)
