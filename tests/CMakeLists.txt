@@ -21,6 +21,9 @@ ipas_add_test(ipas/ipas_test.cpp)
 ipas_add_test(ipas/baselines_test.cpp)
 ipas_add_test(config/scenario_test.cpp)
 
+# The include rule of each common/ library (common/CMakeLists.txt).
+add_subdirectory(layering)
+
 # End-to-end tests of the ipas program.
 foreach(case validate_refuses run_reproducible study_quick plot_run ipast_run)
   add_test(NAME cli.${case}
@@ -36,6 +39,12 @@ add_test(NAME cli.dist_modes
 set_tests_properties(cli.dist_modes PROPERTIES LABELS "integration" TIMEOUT 120
                      ENVIRONMENT IPAS_TEST_DOMAIN=114 RESOURCE_LOCK dds_shm)
 ipas_add_test(planning/time_expanded_test.cpp)
+ipas_add_test(planning/time_expanded_dp_test.cpp)
+ipas_add_test(planning/time_expanded_astar_test.cpp)
+ipas_add_test(planning/time_expanded_pruning_test.cpp)
+ipas_add_test(planning/multires_transform_test.cpp)
+ipas_add_test(planning/multires_decomposition_test.cpp)
+ipas_add_test(planning/multires_cell_graph_test.cpp)
 ipas_add_test(planning/multires_test.cpp)
 ipas_add_test(field/moving_peaks_test.cpp)
 ipas_add_test(field/dynamics_test.cpp)

@@ -1,0 +1,8 @@
+# ipas_config: may include util/, field/, estimation/, planning/, ipas/ and mission/ only.
+add_library(ipas_config STATIC
+  yaml_reader.cc
+  scenario.cc
+)
+add_library(ipas::config ALIAS ipas_config)
+ipas_layer(ipas_config)
+target_link_libraries(ipas_config PUBLIC ipas_mission PRIVATE yaml-cpp)
