@@ -20,6 +20,7 @@ ipas_add_test(estimation/static_estimator_test.cpp)
 ipas_add_test(ipas/ipas_test.cpp)
 ipas_add_test(ipas/baselines_test.cpp)
 ipas_add_test(config/scenario_test.cpp)
+ipas_add_test(config/options_check_test.cpp)
 
 # End-to-end tests of the ipas program.
 foreach(case validate_refuses run_reproducible study_quick plot_run ipast_run)

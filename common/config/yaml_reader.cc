@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <sstream>
 
 namespace ipas::config {
 
@@ -17,21 +16,11 @@ std::string Show(const YAML::Node& n) {
 
 }  // namespace
 
-std::string FormatNumber(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+std::string FormatNumber(double x) { return util::FormatNumber(x); }
 
 namespace {
-std::string Num(double x) { return FormatNumber(x); }
-
-std::string Range(double lo, double hi, bool lo_open, bool hi_open) {
-  const bool lo_inf = std::isinf(lo), hi_inf = std::isinf(hi);
-  if (lo_inf && hi_inf) return "any number";
-  if (hi_inf) return (lo_open ? "> " : ">= ") + Num(lo);
-  if (lo_inf) return (hi_open ? "< " : "<= ") + Num(hi);
-  return std::string(lo_open ? "(" : "[") + Num(lo) + ", " + Num(hi) + (hi_open ? ")" : "]");
+bool FitsInt(long long v) {
+  return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
 }
 }  // namespace
 
@@ -60,36 +49,24 @@ bool Section::Get(const std::string& key, YAML::Node* out) {
   return true;
 }
 
-double Section::Number(const std::string& key, double def, double lo, double hi, bool lo_open,
-                       bool hi_open) {
+double Section::Number(const std::string& key, double def, const util::Range& allowed) {
   YAML::Node n;
   if (!Get(key, &n)) return def;
   double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-    const std::string r = Range(lo, hi, lo_open, hi_open);
-    Fail(key, "must be a number " + (r[0] == '[' || r[0] == '(' ? "in " + r : r) + ", got " + Show(n));
-  }
-  const bool below = lo_open ? !(v > lo) : !(v >= lo);
-  const bool above = hi_open ? !(v < hi) : !(v <= hi);
-  if (below || above) {
-    const std::string r = Range(lo, hi, lo_open, hi_open);
-    Fail(key, (r[0] == '[' || r[0] == '(' ? "must be in " : "must be ") + r + ", got " + Num(v));
-  }
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+    Fail(key, util::NumberExpected(allowed) + ", got " + Show(n));
   return v;
 }
 
-long long Section::Integer(const std::string& key, long long def, long long lo, long long hi) {
+int Section::Integer(const std::string& key, int def, const util::IntRange& allowed) {
   YAML::Node n;
   if (!Get(key, &n)) return def;
   long long v = 0;
-  const std::string range = hi == std::numeric_limits<long long>::max()
-                                ? ">= " + std::to_string(lo)
-                                : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-    Fail(key, "must be an integer in " + range + ", got " + Show(n));
-  }
-  if (v < lo || v > hi) Fail(key, "must be an integer in " + range + ", got " + std::to_string(v));
-  return v;
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v))
+    Fail(key, util::IntegerExpected(allowed) + ", got " + Show(n));
+  // Beyond an int it is beyond `allowed` too.
+  if (!FitsInt(v)) Fail(key, util::OutOfRange(allowed, v));
+  return static_cast<int>(v);
 }
 
 std::uint64_t Section::Seed(const std::string& key, std::uint64_t def) {
@@ -139,12 +116,8 @@ std::vector<double> Section::NumberList(const std::string& key, std::size_t min_
   std::vector<double> out;
   if (!Get(key, &n)) return out;
   if (!n.IsSequence()) Fail(key, "must be a list of numbers, got " + Show(n));
-  if (n.size() < min_len || n.size() > max_len) {
-    Fail(key, "must have " +
-                  (min_len == max_len ? std::to_string(min_len)
-                                      : std::to_string(min_len) + " to " + std::to_string(max_len)) +
-                  " entries, got " + std::to_string(n.size()));
-  }
+  if (n.size() < min_len || n.size() > max_len)
+    Fail(key, util::EntriesExpected(min_len, max_len, n.size()));
   for (std::size_t i = 0; i < n.size(); ++i) {
     double v = 0.0;
     if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v)) {
@@ -155,22 +128,20 @@ std::vector<double> Section::NumberList(const std::string& key, std::size_t min_
   return out;
 }
 
-std::vector<long long> Section::IntegerList(const std::string& key, std::size_t len, long long lo,
-                                            long long hi) {
+std::vector<int> Section::IntegerList(const std::string& key, std::size_t len,
+                                      const util::IntRange& allowed) {
   YAML::Node n;
-  std::vector<long long> out;
+  std::vector<int> out;
   if (!Get(key, &n)) return out;
   if (!n.IsSequence() || n.size() != len) {
     Fail(key, "must be a list of " + std::to_string(len) + " integers, got " + Show(n));
   }
   for (std::size_t i = 0; i < n.size(); ++i) {
     long long v = 0;
-    if (!n[i].IsScalar() || !YAML::convert<long long>::decode(n[i], v) || v < lo || v > hi) {
-      Fail(key + "[" + std::to_string(i) + "]", "must be an integer in [" + std::to_string(lo) +
-                                                    ", " + std::to_string(hi) + "], got " +
-                                                    Show(n[i]));
-    }
-    out.push_back(v);
+    if (!n[i].IsScalar() || !YAML::convert<long long>::decode(n[i], v) || !FitsInt(v))
+      Fail(key + "[" + std::to_string(i) + "]",
+           util::IntegerExpected(allowed) + ", got " + Show(n[i]));
+    out.push_back(static_cast<int>(v));
   }
   return out;
 }

@@ -1,6 +1,8 @@
-// Validating reader over a yaml-cpp node: every key read is checked for type and range, every
-// key not read is refused, and every error names the YAML path of the offending key and the
-// allowed values (SPEC 5). Throws ConfigError; never partially applies a bad file.
+// Validating reader over a yaml-cpp node: every key read is checked for its type, every key not
+// read is refused, and every error names the YAML path of the offending key and the allowed
+// values. The ranges a number must lie in are the options checks' (util/option_problem.h): the
+// reader is given them to word its refusal of a value that is no number, and checks nothing
+// more. Throws ConfigError; never partially applies a bad file.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,8 @@
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "util/option_problem.h"
 
 namespace ipas::config {
 
@@ -26,18 +30,20 @@ class Section {
   bool Has(const std::string& key) const;
   std::string KeyPath(const std::string& key) const;
 
-  // Numbers: a missing key gives the default; lo/hi are inclusive unless the *_open flag is set.
-  double Number(const std::string& key, double def, double lo, double hi, bool lo_open = false,
-                bool hi_open = false);
-  long long Integer(const std::string& key, long long def, long long lo, long long hi);
+  // Numbers: a missing key gives the default; a value that is no finite number (no integer that
+  // an int holds) is refused in words that name `allowed`, the range its options check applies.
+  double Number(const std::string& key, double def, const util::Range& allowed);
+  int Integer(const std::string& key, int def, const util::IntRange& allowed);
   std::uint64_t Seed(const std::string& key, std::uint64_t def);
   bool Boolean(const std::string& key, bool def);
   std::string Text(const std::string& key, const std::string& def);
   std::string Choice(const std::string& key, const std::string& def,
                      const std::vector<std::string>& allowed);
   std::vector<double> NumberList(const std::string& key, std::size_t min_len, std::size_t max_len);
-  std::vector<long long> IntegerList(const std::string& key, std::size_t len, long long lo,
-                                     long long hi);
+  // A list of exactly len integers, each refused in words that name `allowed` unless an int
+  // holds it (the options check applies `allowed`).
+  std::vector<int> IntegerList(const std::string& key, std::size_t len,
+                               const util::IntRange& allowed);
   // A nested mapping; a missing key yields an empty section.
   Section Child(const std::string& key);
   // A list of mappings, each a section named key[i]; a missing key yields none. Fails unless
@@ -57,7 +63,7 @@ class Section {
   std::set<std::string> used_;
 };
 
-// Shortest decimal form of x for messages (5, 0.1, 1e+12).
+// Shortest decimal form of x for messages (5, 0.1, 1e+12): util::FormatNumber.
 std::string FormatNumber(double x);
 
 // Parses a whole file (syntax errors carry the line and column).

@@ -1,8 +1,10 @@
-// libFuzzer target: config::ParseScenario on arbitrary bytes (SPEC 5). The only acceptable
-// outcomes are a scenario or a config::ConfigError; any other exception (uncaught: abort), a
-// crash, a hang or undefined behaviour (ASan/UBSan) is a finding. An accepted scenario must
-// also round-trip: ScenarioToYaml of it parses again to the same YAML, and (kind: ipast) give the
-// mission's tick counts without a throw: the loader's checks must cover what ToTicks needs.
+// libFuzzer target: config::ParseScenario on arbitrary bytes, which must refuse bad input with a
+// message and never crash. The only acceptable outcomes are a scenario or a config::ConfigError;
+// any other exception (uncaught: abort), a crash, a hang or undefined behaviour (ASan/UBSan) is a
+// finding. An accepted scenario must pass config::CheckScenario (the options checks the loader
+// applies as it reads) and round-trip: ScenarioToYaml of it parses again to the same YAML, and
+// (kind: ipast) give the mission's tick counts without a throw: the checks must cover what
+// ToTicks needs.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include <string>
 
 #include "config/scenario.h"
+#include "config/scenario_check.h"
 #include "config/yaml_reader.h"
 #include "ipas/ipast.h"
 
@@ -22,6 +25,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s = ipas::config::ParseScenario(text, "fuzz.yaml");
   } catch (const ipas::config::ConfigError&) {
     return 0;  // refused with a message: fine
+  }
+  const ipas::util::OptionProblems problems = ipas::config::CheckScenario(s);
+  if (!problems.empty()) {
+    std::fprintf(stderr, "accepted scenario fails its check: %s: %s\n", problems[0].key.c_str(),
+                 problems[0].message.c_str());
+    std::abort();
   }
   if (s.kind == "ipast") {
     try {
