@@ -15,6 +15,7 @@
 
 #include "config/scenario.h"
 #include "ipas/ipast.h"
+#include "ipas/options_check.h"
 #include "plot_call.h"
 #include "progress.h"
 
@@ -276,6 +277,7 @@ int RunCompare(const CompareOptions& o) {
     row.v = variants[i];
     IpastOptions opt = sc.ipast;
     opt.network = row.v.network;
+    RequireValid(opt);  // the sweep's network options (the flags were checked above)
     const auto t0 = std::chrono::steady_clock::now();
     row.r = RunIpastMission(setup, opt);
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,8 +13,10 @@
 #include <sstream>
 #include <thread>
 
+#include "field/basis_check.h"
 #include "ipas/baselines.h"
 #include "ipas/mission.h"
+#include "ipas/options_check.h"
 #include "progress.h"
 #include "util/rng.h"
 
@@ -41,6 +43,25 @@ struct PerNp {
 
 double Fit(int n_s) { return 29.8 * std::exp(-0.23 * n_s) + 9.09 * std::exp(-0.0056 * n_s); }
 
+// IPAS's options in the cells with N_S sensors. The study replans every iteration
+// (ReplanRule::kEvery), where lambda_2 (2.14) plays no part; it is kept above lambda_1, as the
+// options' check requires, when --lambda-1 reaches its default.
+IpasOptions CellOptions(const StaticStudyOptions& o, int n_s) {
+  IpasOptions opt;
+  opt.n_s = n_s;
+  opt.lambda_1 = o.lambda_1;
+  opt.max_iterations = o.max_iterations;
+  if (!(opt.lambda_2 > opt.lambda_1)) opt.lambda_2 = 2.0 * opt.lambda_1;
+  return opt;
+}
+
+// The basis of the cells with N_P parameters (the other basis options at their defaults).
+field::BasisOptions BasisOf(int n_p) {
+  field::BasisOptions bo;
+  bo.n_p = n_p;
+  return bo;
+}
+
 }  // namespace
 
 int RunStaticStudy(const StaticStudyOptions& o) {
@@ -49,13 +70,15 @@ int RunStaticStudy(const StaticStudyOptions& o) {
   std::vector<int> ns = o.n_s;
   if (ns.empty())
     for (int k = 1; k <= 90; ++k) ns.push_back(k);
+  // Every cell's options are checked here, before the worker threads, which must not throw.
+  for (int n_s : ns) RequireValid(CellOptions(o, n_s));
+  for (int np : o.n_p) field::RequireValid(BasisOf(np));
   std::filesystem::create_directories(o.out_dir);
 
   // Per-N_P geometry and the baselines' nested orders (they never see the truth).
   std::map<int, PerNp> geo;
   for (int np : o.n_p) {
-    field::BasisOptions bo;
-    bo.n_p = np;
+    const field::BasisOptions bo = BasisOf(np);
     field::Grid grid(o.n_r);
     field::BasisSet basis(bo, grid.lo(), grid.hi());
     PerNp g;
@@ -103,10 +126,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
       const PerNp& g = geo.at(c.n_p);
       const StaticProblem& pb = *g.problem;
       std::vector<Row>& out = results[ci];
-      IpasOptions opt;
-      opt.n_s = c.n_s;
-      opt.lambda_1 = o.lambda_1;
-      opt.max_iterations = o.max_iterations;
+      const IpasOptions opt = CellOptions(o, c.n_s);
       for (int rep = 0; rep < o.reps; ++rep) {
         // The same 100 fields for every N_S of one N_P (common random numbers).
         const Eigen::VectorXd theta =
