@@ -45,7 +45,11 @@ ipas_add_test(estimation/consensus_test.cpp)
 ipas_add_test(ipas/ipast_test.cpp)
 ipas_add_test(ipas/static_nodes_test.cpp)
 ipas_add_test(ipas/validate_test.cpp)
-ipas_add_test(ipas/actor_journal_test.cpp)
+ipas_add_test(ipas/report_ledger_test.cpp)
+ipas_add_test(ipas/actor_checkpoint_test.cpp)
+ipas_add_test(ipas/actor_journal_file_test.cpp)
+ipas_add_test(ipas/actor_replay_test.cpp)
+ipas_add_test(ipas/actor_restart_test.cpp)
 
 # DDS transport. Each executable has its own domain id (110-112) so parallel tests never cross.
 ipas_add_test(transport/bounded_queue_test.cpp)
