@@ -2,6 +2,12 @@
 add_library(ipas_config STATIC
   yaml_reader.cc
   scenario.cc
+  scenario_check.cc
+  scenario_problem.cc
+  scenario_estimation.cc
+  scenario_time_varying.cc
+  scenario_deployment.cc
+  scenario_faults.cc
 )
 add_library(ipas::config ALIAS ipas_config)
 ipas_layer(ipas_config)

@@ -7,6 +7,7 @@ add_library(ipas_estimation STATIC
   network.cc
   consistency.cc
   actor_estimator.cc
+  network_check.cc
 )
 add_library(ipas::estimation ALIAS ipas_estimation)
 ipas_layer(ipas_estimation)

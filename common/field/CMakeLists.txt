@@ -4,6 +4,8 @@ add_library(ipas_field STATIC
   basis.cc
   moving_peaks.cc
   dynamics.cc
+  basis_check.cc
+  dynamics_check.cc
 )
 add_library(ipas::field ALIAS ipas_field)
 ipas_layer(ipas_field)

@@ -12,6 +12,7 @@ add_library(ipas_ipas STATIC
   static_nodes.cc
   validate.cc
   actor_journal.cc
+  options_check.cc
 )
 add_library(ipas::ipas ALIAS ipas_ipas)
 ipas_layer(ipas_ipas)

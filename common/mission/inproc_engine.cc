@@ -6,6 +6,7 @@
 #include <string>
 
 #include "estimation/consistency.h"
+#include "ipas/options_check.h"
 #include "mission/actor_role.h"
 #include "mission/field_role.h"
 #include "mission/memory_ports.h"
@@ -275,6 +276,7 @@ class TickWatcher {
 
 IpastMissionResult RunInProcess(const IpastSetup& setup, const IpastOptions& options,
                                 const std::vector<int>* watch, const IpastObserver& observer) {
+  RequireValid(options);  // options built in code get the loader's checks too
   const MissionSetup m = IpastMission(setup, options);
   Mission mission(m, watch);
   IpastMissionResult res;
@@ -310,6 +312,7 @@ IpastMissionResult RunInProcess(const IpastSetup& setup, const IpastOptions& opt
 StaticMissionResult RunInProcess(const StaticProblem& problem, const IpasOptions& options,
                                  const Eigen::VectorXd& theta_true, std::uint64_t noise_seed,
                                  const ScoredObserver& observer) {
+  RequireValid(options);
   const MissionSetup m = StaticMission(problem, options, theta_true, noise_seed);
   Mission mission(m, nullptr);
   mission.Run([] {});

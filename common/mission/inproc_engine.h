@@ -18,6 +18,9 @@
 
 namespace ipas::mission {
 
+// Both throw std::invalid_argument("key: message") for options the scenario loader would refuse
+// (ipas/options_check.h).
+
 // IPAST (chapter 5). `watch` (optional): a path whose Var/eps1 is recorded at every tick (else
 // the final path's); `observer` (optional) is called at the end of every tick.
 IpastMissionResult RunInProcess(const IpastSetup& setup, const IpastOptions& options,

@@ -20,12 +20,7 @@ foreach(folder ${_folders})
   list(REMOVE_ITEM forbidden ${_may_include_${folder}})
   string(REPLACE ";" "," allowed "${_may_include_${folder}}")
   string(REPLACE ";" "," forbidden "${forbidden}")
-  # util is an INTERFACE library: its include path is what it gives its dependants.
-  if(folder STREQUAL "util")
-    set(_dirs "$<TARGET_PROPERTY:ipas_${folder},INTERFACE_INCLUDE_DIRECTORIES>")
-  else()
-    set(_dirs "$<TARGET_PROPERTY:ipas_${folder},INCLUDE_DIRECTORIES>")
-  endif()
+  set(_dirs "$<TARGET_PROPERTY:ipas_${folder},INCLUDE_DIRECTORIES>")
   add_test(NAME layering.${folder}
            COMMAND ${CMAKE_COMMAND}
                    -DCOMPILER=${CMAKE_CXX_COMPILER}

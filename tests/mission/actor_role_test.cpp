@@ -232,5 +232,21 @@ TEST(ActorRole, ARestartReplaysTheJournalAndGoesOnAsIfUninterrupted) {
     EXPECT_EQ(engine.plans[i].vertices, clean.plans[i].vertices) << i;
 }
 
+TEST(InProcessEngine, RefusesOptionsTheLoaderWouldRefuse) {
+  const mission::MissionSetup m = test_support::MissionOf("ipast_illustrative.yaml");
+  IpastOptions bad = m.ipast;
+  bad.dt_m = 0.07;  // not a whole number of dt_kf = 0.05 ticks
+  try {
+    mission::RunInProcess(m.ipast_setup(), bad);
+    FAIL() << "accepted dt_m = 0.07";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dt_m"), std::string::npos) << e.what();
+  }
+  IpasOptions none;
+  none.n_s = 0;
+  const mission::MissionSetup s = test_support::MissionOf("ipas_illustrative.yaml");
+  EXPECT_THROW(mission::RunInProcess(*s.problem, none, s.theta0, 1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ipas

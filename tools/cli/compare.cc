@@ -16,6 +16,7 @@
 
 #include "config/scenario.h"
 #include "ipas/ipast.h"
+#include "ipas/options_check.h"
 #include "plot_call.h"
 #include "progress.h"
 
@@ -278,6 +279,7 @@ int RunCompare(const CompareOptions& o) {
     row.v = variants[i];
     IpastOptions opt = sc.ipast;
     opt.network = row.v.network;
+    RequireValid(opt);  // the sweep's network options (the flags were checked above)
     const auto t0 = std::chrono::steady_clock::now();
     row.r = mission::RunInProcess(setup, opt);
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
