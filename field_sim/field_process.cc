@@ -12,6 +12,7 @@
 #include "mission/field_role.h"
 #include "record/ipast_json.h"
 #include "runtime/driver.h"
+#include "runtime/held_reader.h"
 #include "runtime/process.h"
 #include "runtime/wire.h"
 #include "transport/reader.h"
@@ -43,16 +44,12 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
   }
 
   std::optional<mission::TickDone> TakeTickDone() override {
-    std::optional<msg::ActorTickDone> d = std::move(held_done_);
-    held_done_.reset();
-    if (!d) d = done_r.Take(std::chrono::milliseconds(0));
+    std::optional<msg::ActorTickDone> d = done_r.Take();
     if (!d) return std::nullopt;
     return runtime::FromWire(*d);
   }
   std::optional<PlanRecord> TakePlan() override {
-    std::optional<msg::Plan> p = std::move(held_plan_);
-    held_plan_.reset();
-    if (!p) p = plan_r.Take(std::chrono::milliseconds(0));
+    std::optional<msg::Plan> p = plan_r.Take();
     if (!p) return std::nullopt;
     return runtime::FromWire(*p);
   }
@@ -70,16 +67,13 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
   }
 
   bool Await(mission::Input in, std::chrono::milliseconds slice) override {
-    if (in == mission::Input::kPlans) {
-      // After the stop: the plans, and the realtime actor's last tick-dones.
-      if (!held_plan_) held_plan_ = plan_r.Take(std::chrono::milliseconds(10));
-      return held_plan_.has_value() || done_r.queued() > 0;
-    }
-    if (!held_done_) held_done_ = done_r.Take(slice);
-    return held_done_.has_value();
+    // After the stop: the plans, and the realtime actor's last tick-dones.
+    if (in == mission::Input::kPlans)
+      return plan_r.Await(std::chrono::milliseconds(10)) || done_r.queued() > 0;
+    return done_r.Await(slice);
   }
   std::size_t Queued(mission::Input in) override {
-    return in == mission::Input::kPlans ? plan_r.queued() : done_r.queued() + (held_done_ ? 1 : 0);
+    return in == mission::Input::kPlans ? plan_r.queued() : done_r.queued();
   }
   int AliveWriters(mission::Peer) override { return done_r.alive_writers(); }
   Clock::time_point TickTime(int k) override {
@@ -88,8 +82,8 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
 
   std::vector<std::unique_ptr<tr::Writer<msg::TruthSample>>> truth_w;
   tr::Writer<msg::ClockTick> clock_w;
-  tr::Reader<msg::ActorTickDone> done_r;
-  tr::Reader<msg::Plan> plan_r;
+  runtime::HeldReader<msg::ActorTickDone> done_r;
+  runtime::HeldReader<msg::Plan> plan_r;
   Clock::time_point t_first;
   std::vector<double> tick_us;  // lockstep, per tick: first truth sample written to tick-done
   double ticks_wall_s = 0.0;
@@ -98,8 +92,6 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
   double dt_kf_, factor_;
   Clock::time_point t_tick_;
   runtime::PeerWatch actor_watch_;
-  std::optional<msg::ActorTickDone> held_done_;
-  std::optional<msg::Plan> held_plan_;
 };
 
 nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& role, Ports& ports,

@@ -1,5 +1,6 @@
 #include "runtime/process.h"
 
+#include "config/mission_setup.h"
 #include "runtime/peer_watch.h"
 
 #include <memory>
@@ -7,24 +8,7 @@
 
 namespace ipas::runtime {
 
-mission::MissionSetup MissionFromScenario(const config::Scenario& sc) {
-  mission::MissionSetup m;
-  m.owned_problem = std::make_shared<const StaticProblem>(config::MakeProblem(sc));
-  m.problem = m.owned_problem.get();
-  m.is_static = sc.kind == "ipas";
-  m.name = sc.name;
-  m.seed = sc.seed;
-  m.theta0 = config::TruthTheta(sc);
-  m.ipas = sc.ipas;
-  m.ipast = sc.ipast;
-  if (!m.is_static) m.dynamics = config::MakeDynamics(sc, *m.problem);
-  m.faults_present = sc.faults.present;
-  m.report_timeout_s = sc.faults.report_timeout;
-  m.actor_restarts = sc.faults.actor_restarts;
-  m.faults = sc.faults.inject;
-  m.Finish();
-  return m;
-}
+mission::MissionSetup MissionFromScenario(const config::Scenario& sc) { return config::MakeMission(sc); }
 
 transport::ParticipantOptions Participant(const ProcessOptions& o) {
   transport::ParticipantOptions po;

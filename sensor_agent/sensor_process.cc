@@ -9,6 +9,7 @@
 #include "mission/sensor_role.h"
 #include "runtime/consensus_link.h"
 #include "runtime/driver.h"
+#include "runtime/held_reader.h"
 #include "runtime/faults.h"
 #include "runtime/process.h"
 #include "runtime/wire.h"
@@ -40,16 +41,12 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
 
   void Strike(const SensorFault& f) override { runtime::StrikeProcess(f.tick, f); }
   std::optional<mission::TickDone> TakeTickDone() override {
-    std::optional<msg::ActorTickDone> d = std::move(held_done_);
-    held_done_.reset();
-    if (!d) d = done_r.Take(std::chrono::milliseconds(0));
+    std::optional<msg::ActorTickDone> d = done_r.Take();
     if (!d) return std::nullopt;
     return runtime::FromWire(*d);
   }
   std::optional<mission::TruthSample> TakeTruth() override {
-    std::optional<msg::TruthSample> t = std::move(held_truth_);
-    held_truth_.reset();
-    if (!t) t = truth_r.Take(std::chrono::milliseconds(0));
+    std::optional<msg::TruthSample> t = truth_r.Take();
     if (!t) return std::nullopt;
     return runtime::FromWire(*t);
   }
@@ -64,35 +61,28 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
   bool Await(mission::Input in, std::chrono::milliseconds slice) override {
     switch (in) {
       case mission::Input::kTickDone:
-        if (!held_done_) held_done_ = done_r.Take(slice);
-        return held_done_.has_value();
+        return done_r.Await(slice);
       case mission::Input::kConsensus:
         return link->Await(slice);
       default:  // truth (realtime: anything)
-        if (!held_truth_) held_truth_ = truth_r.Take(slice);
-        return held_truth_.has_value() ||
+        return truth_r.Await(slice) ||
                (in == mission::Input::kAny && (done_r.queued() > 0 || clock_r.queued() > 0));
     }
   }
   std::size_t Queued(mission::Input in) override {
-    if (in == mission::Input::kTickDone) return done_r.queued() + (held_done_ ? 1 : 0);
+    if (in == mission::Input::kTickDone || in == mission::Input::kAny) return done_r.queued();
     if (in == mission::Input::kConsensus) return link->queued();
-    if (in == mission::Input::kAny) return done_r.queued();
-    return truth_r.queued() + (held_truth_ ? 1 : 0);
+    return truth_r.queued();
   }
   int AliveWriters(mission::Peer peer) override {
     return peer == mission::Peer::kActor ? done_r.alive_writers() : truth_r.alive_writers();
   }
 
-  tr::Reader<msg::TruthSample> truth_r;
-  tr::Reader<msg::ActorTickDone> done_r;
+  runtime::HeldReader<msg::TruthSample> truth_r;
+  runtime::HeldReader<msg::ActorTickDone> done_r;
   tr::Reader<msg::ClockTick> clock_r;
   tr::Writer<msg::SensorReport> report_w;
   std::unique_ptr<runtime::ConsensusLink> link;
-
- private:
-  std::optional<msg::ActorTickDone> held_done_;
-  std::optional<msg::TruthSample> held_truth_;
 };
 
 }  // namespace

@@ -8,6 +8,7 @@ add_library(ipas_config STATIC
   scenario_time_varying.cc
   scenario_deployment.cc
   scenario_faults.cc
+  mission_setup.cc
 )
 add_library(ipas::config ALIAS ipas_config)
 ipas_layer(ipas_config)

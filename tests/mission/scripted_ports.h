@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/mission_setup.h"
 #include "config/scenario.h"
 #include "mission/memory_ports.h"
 #include "mission/ports.h"
@@ -106,20 +107,8 @@ class ScriptedField final : public mission::FieldPorts {
 
 // A scenario of configs/ as a mission setup (it owns its problem).
 inline mission::MissionSetup MissionOf(const std::string& file) {
-  const config::Scenario sc =
-      config::LoadScenario(std::string(IPAS_SOURCE_DIR) + "/configs/" + file);
-  mission::MissionSetup m;
-  m.owned_problem = std::make_shared<const StaticProblem>(config::MakeProblem(sc));
-  m.problem = m.owned_problem.get();
-  m.is_static = sc.kind == "ipas";
-  m.name = sc.name;
-  m.seed = sc.seed;
-  m.theta0 = config::TruthTheta(sc);
-  m.ipas = sc.ipas;
-  m.ipast = sc.ipast;
-  if (!m.is_static) m.dynamics = config::MakeDynamics(sc, *m.problem);
-  m.Finish();
-  return m;
+  return config::MakeMission(
+      config::LoadScenario(std::string(IPAS_SOURCE_DIR) + "/configs/" + file));
 }
 
 }  // namespace ipas::test_support
