@@ -14,16 +14,23 @@
 
 namespace ipas::runtime {
 
-int ProcessMain(int argc, char** argv, const char* name, const char* what, ProcessFn fn,
-                bool takes_sensor_id) {
-  CLI::App app{std::string(name) + ": " + what + " (IPAS / IPAST over Fast DDS)"};
-  std::string scenario;
+namespace {
+
+// The command line every mission process shares.
+struct CommandLine {
+  std::string scenario, discovery_server, log_level = "info";
   ProcessOptions o;
+};
+
+void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sensor_id) {
+  std::string& scenario = cl->scenario;
+  std::string& discovery_server = cl->discovery_server;
+  std::string& log_level = cl->log_level;
+  ProcessOptions& o = cl->o;
   app.add_option("--scenario", scenario, "Scenario YAML (kind: ipas or ipast)")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--out", o.out, "Output JSON");
   app.add_option("--wait", o.wait_s, "Bound on every wait for a peer (s)");
-  std::string discovery_server;
   app.add_option("--discovery-server", discovery_server,
                  "ADDR:PORT of a Fast DDS Discovery Server (fast-discovery-server -i 0) to be a "
                  "client of, no multicast; overrides the scenario's deployment section");
@@ -48,9 +55,77 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
                    "earlier incarnation had; default: counted from the journal)")
         ->check(CLI::Range(1, 1000000));
   }
-  std::string log_level = "info";
   app.add_option("--log-level", log_level, "spdlog level")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+}
+
+// The scenario's part in the process options (discovery, security) and the combinations a
+// process refuses; 0, or the exit code.
+int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char* name,
+                  bool takes_sensor_id, ProcessOptions* out) {
+  const std::string& discovery_server = cl.discovery_server;
+  ProcessOptions& o = *out;
+  // Discovery: --discovery-server, else the scenario's deployment (discovery: server), else
+  // multicast.
+  if (!discovery_server.empty()) {
+    transport::ParticipantOptions probe;
+    if (!transport::ParseDiscoveryServer(discovery_server, &probe)) {
+      std::fprintf(stderr, "%s: error: --discovery-server: must be ADDR:PORT (IPv4 address, "
+                   "port 1-65535), got '%s'\n", name, discovery_server.c_str());
+      return 2;
+    }
+    o.discovery_server = discovery_server;
+  } else if (sc.deployment.present && sc.deployment.discovery == "server") {
+    o.discovery_server =
+        sc.deployment.server_address + ":" + std::to_string(sc.deployment.server_port);
+  }
+  if (o.realtime_factor > 0.0 && sc.kind != "ipast") {
+    spdlog::error("--realtime: static IPAS (kind: ipas) has no clock; lockstep only");
+    return 2;
+  }
+  if (!o.checkpoint_dir.empty() && (sc.kind != "ipast" || o.realtime_factor > 0.0 ||
+                                    sc.ipast.network.mode != estimation::EstimationMode::kCentralized)) {
+    spdlog::error("--checkpoint: actor checkpoints are for IPAST in lockstep with "
+                  "estimation.mode centralized");
+    return 2;
+  }
+  if (o.realtime_factor > 0.0 && sc.ipast.network.mode != estimation::EstimationMode::kCentralized) {
+    spdlog::error("--realtime: estimation.mode {} runs in lockstep only",
+                  estimation::ModeName(sc.ipast.network.mode));
+    return 2;
+  }
+  spdlog::info("{} on DDS domain {} ({} discovery, {}), scenario {} (kind {}, seed {})", name,
+               o.domain, o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
+               o.realtime_factor > 0.0 ? "realtime x" + std::to_string(o.realtime_factor)
+                                       : std::string("lockstep"),
+               sc.name, sc.kind, sc.seed);
+  // DDS-Security: the role's credentials from the scenario's security.dir (tools/make_security).
+  if (sc.security.enabled) {
+    const std::string role = takes_sensor_id ? "sensor_" + std::to_string(o.sensor_id)
+                                             : std::string(name).substr(5);  // ipas_<role>
+    const transport::SecurityFiles f = transport::SecurityFilesFor(sc.security.dir, role);
+    o.security.role = role;
+    o.security.identity_ca = f.identity_ca;
+    o.security.certificate = f.certificate;
+    o.security.private_key = f.private_key;
+    o.security.permissions_ca = f.permissions_ca;
+    o.security.governance = f.governance;
+    o.security.permissions = f.permissions;
+    spdlog::info("DDS-Security on: role {} (credentials in {})", role, sc.security.dir);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int ProcessMain(int argc, char** argv, const char* name, const char* what, ProcessFn fn,
+                bool takes_sensor_id) {
+  CLI::App app{std::string(name) + ": " + what + " (IPAS / IPAST over Fast DDS)"};
+  CommandLine cl;
+  AddOptions(app, &cl, name, takes_sensor_id);
+  ProcessOptions& o = cl.o;
+  const std::string& scenario = cl.scenario;
+  const std::string& log_level = cl.log_level;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,54 +150,7 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
   spdlog::set_level(spdlog::level::from_str(log_level));
   try {
     const config::Scenario sc = config::LoadScenario(scenario);
-    // Discovery: --discovery-server, else the scenario's deployment (discovery: server), else
-    // multicast.
-    if (!discovery_server.empty()) {
-      transport::ParticipantOptions probe;
-      if (!transport::ParseDiscoveryServer(discovery_server, &probe)) {
-        std::fprintf(stderr, "%s: error: --discovery-server: must be ADDR:PORT (IPv4 address, "
-                     "port 1-65535), got '%s'\n", name, discovery_server.c_str());
-        return 2;
-      }
-      o.discovery_server = discovery_server;
-    } else if (sc.deployment.present && sc.deployment.discovery == "server") {
-      o.discovery_server =
-          sc.deployment.server_address + ":" + std::to_string(sc.deployment.server_port);
-    }
-    if (o.realtime_factor > 0.0 && sc.kind != "ipast") {
-      spdlog::error("--realtime: static IPAS (kind: ipas) has no clock; lockstep only");
-      return 2;
-    }
-    if (!o.checkpoint_dir.empty() && (sc.kind != "ipast" || o.realtime_factor > 0.0 ||
-                                      sc.ipast.network.mode != estimation::EstimationMode::kCentralized)) {
-      spdlog::error("--checkpoint: actor checkpoints are for IPAST in lockstep with "
-                    "estimation.mode centralized");
-      return 2;
-    }
-    if (o.realtime_factor > 0.0 && sc.ipast.network.mode != estimation::EstimationMode::kCentralized) {
-      spdlog::error("--realtime: estimation.mode {} runs in lockstep only",
-                    estimation::ModeName(sc.ipast.network.mode));
-      return 2;
-    }
-    spdlog::info("{} on DDS domain {} ({} discovery, {}), scenario {} (kind {}, seed {})", name,
-                 o.domain, o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
-                 o.realtime_factor > 0.0 ? "realtime x" + std::to_string(o.realtime_factor)
-                                         : std::string("lockstep"),
-                 sc.name, sc.kind, sc.seed);
-    // DDS-Security: the role's credentials from the scenario's security.dir (tools/make_security).
-    if (sc.security.enabled) {
-      const std::string role = takes_sensor_id ? "sensor_" + std::to_string(o.sensor_id)
-                                               : std::string(name).substr(5);  // ipas_<role>
-      const transport::SecurityFiles f = transport::SecurityFilesFor(sc.security.dir, role);
-      o.security.role = role;
-      o.security.identity_ca = f.identity_ca;
-      o.security.certificate = f.certificate;
-      o.security.private_key = f.private_key;
-      o.security.permissions_ca = f.permissions_ca;
-      o.security.governance = f.governance;
-      o.security.permissions = f.permissions;
-      spdlog::info("DDS-Security on: role {} (credentials in {})", role, sc.security.dir);
-    }
+    if (const int bad = ApplyScenario(sc, cl, name, takes_sensor_id, &o); bad != 0) return bad;
     const int rc = fn(sc, o);
     spdlog::info("exit {}", rc);
     return rc;

@@ -70,20 +70,12 @@ StaticActorNode::StaticActorNode(const StaticProblem& problem, const IpasOptions
   }
 }
 
-ActorStep StaticActorNode::Tick(int tick, std::vector<SensorReport> reports) {
-  using Clock = std::chrono::steady_clock;
-  ActorStep step;
-  if (done_) {
-    step.done = true;
-    return step;
-  }
-  const auto t0 = Clock::now();
-  const int l = tick + 1;
-  std::stable_sort(reports.begin(), reports.end(),
-                   [](const SensorReport& a, const SensorReport& b) { return a.sensor_id < b.sensor_id; });
-  IterationRecord rec;
-  rec.l = l;
-  // Measure (sensor order), identify (2.5), update (Line 5).
+// Measure (sensor order), identify (2.5), update (Line 5): a report with a bad id, a wrong tick,
+// a vertex other than the commanded one, a measurement from a sensor that stood down, a
+// non-finite z or a duplicate id is dropped and counted.
+void StaticActorNode::ApplyReports(int tick, const std::vector<SensorReport>& reports,
+                                   IterationRecord* out) {
+  IterationRecord& rec = *out;
   std::vector<int> rows;  // accepted reports
   int last_id = -1;
   for (int i = 0; i < static_cast<int>(reports.size()); ++i) {
@@ -119,6 +111,45 @@ ActorStep StaticActorNode::Tick(int tick, std::vector<SensorReport> reports) {
   }
   estimator_.AddBatch(hb, y, problem_.noise_std, rec.assigned);
   result_.total_measurements += nl;
+}
+
+// Sensor reconfiguration for the next iteration (Fig. 2.2): sensor k serves the k-th basis of L;
+// the others stand down.
+std::vector<SensorCommand> StaticActorNode::Reconfigure(int tick) {
+  std::vector<SensorCommand> commands;
+  const std::vector<int> bases = ReconfigurationBases(problem_, path_, estimator_, options_.n_s);
+  for (int k = 0; k < options_.n_s; ++k) {
+    SensorCommand c;
+    c.sensor_id = k;
+    c.issued_tick = tick;
+    c.arrive_tick = tick + 1;
+    if (k < static_cast<int>(bases.size())) {
+      c.target_vertex = problem_.grid.Nearest(problem_.basis.centre(bases[k]));
+      c.assigned_basis = bases[k];
+    } else {
+      c.target_vertex = kStandDown;
+    }
+    placed_vertex_[k] = c.target_vertex;
+    placed_basis_[k] = c.assigned_basis;
+    commands.push_back(c);
+  }
+  return commands;
+}
+
+ActorStep StaticActorNode::Tick(int tick, std::vector<SensorReport> reports) {
+  using Clock = std::chrono::steady_clock;
+  ActorStep step;
+  if (done_) {
+    step.done = true;
+    return step;
+  }
+  const auto t0 = Clock::now();
+  const int l = tick + 1;
+  std::stable_sort(reports.begin(), reports.end(),
+                   [](const SensorReport& a, const SensorReport& b) { return a.sensor_id < b.sensor_id; });
+  IterationRecord rec;
+  rec.l = l;
+  ApplyReports(tick, reports, &rec);
 
   // Line 6-7: plan on the estimate (every iteration by default; with kEps2 only while the
   // current path's variance is within eps2).
@@ -156,22 +187,7 @@ ActorStep StaticActorNode::Tick(int tick, std::vector<SensorReport> reports) {
 
   // Sensor reconfiguration for the next iteration (Fig. 2.2), unless we stop here.
   if (!rec.stop && l < options_.max_iterations) {
-    const std::vector<int> bases = ReconfigurationBases(problem_, path_, estimator_, options_.n_s);
-    for (int k = 0; k < options_.n_s; ++k) {
-      SensorCommand c;
-      c.sensor_id = k;
-      c.issued_tick = tick;
-      c.arrive_tick = tick + 1;
-      if (k < static_cast<int>(bases.size())) {
-        c.target_vertex = problem_.grid.Nearest(problem_.basis.centre(bases[k]));
-        c.assigned_basis = bases[k];
-      } else {
-        c.target_vertex = kStandDown;
-      }
-      placed_vertex_[k] = c.target_vertex;
-      placed_basis_[k] = c.assigned_basis;
-      step.commands.push_back(c);
-    }
+    step.commands = Reconfigure(tick);
   } else {
     done_ = step.done = true;
     result_.converged = rec.stop;

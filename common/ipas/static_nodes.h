@@ -38,6 +38,9 @@ class StaticActorNode {
   bool done() const { return done_; }
 
  private:
+  void ApplyReports(int tick, const std::vector<SensorReport>& reports, IterationRecord* out);
+  std::vector<SensorCommand> Reconfigure(int tick);
+
   const StaticProblem& problem_;
   IpasOptions options_;
   estimation::StaticEstimator estimator_;
