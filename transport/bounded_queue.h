@@ -41,9 +41,6 @@ class BoundedQueue {
   template <class Rep, class Period>
   std::optional<T> Pop(std::chrono::duration<Rep, Period> timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
-    // No wait at all for a zero timeout: a condition-variable wait with a deadline already past
-    // still costs a futex call (measured: ~4 a lockstep tick on the actor, ~+90 us a tick).
-    if (timeout <= timeout.zero() && items_.empty()) return std::nullopt;
     if (!ready_.wait_for(lock, timeout, [this] { return !items_.empty(); })) return std::nullopt;
     T item = std::move(items_.front());
     items_.pop_front();
