@@ -75,10 +75,14 @@ int Drive(Role& role, WaitPort& port) {
       end(mission::WaitEnd::kExpired, mission::Peer::kNone);
       continue;
     }
-    if (port.Await(cur.input, std::chrono::milliseconds(50))) continue;
+    const bool got = port.Await(cur.input, std::chrono::milliseconds(50));
+    // The peers are watched on every pass, also when a sample came: a watch consulted only when
+    // none came would never see a peer that always sent in time alive, and so never call it
+    // gone. A gone peer ends the wait once nothing came (always, for a wait that says so).
     for (mission::Peer peer : {cur.peer, cur.peer2}) {
       if (peer == mission::Peer::kNone) continue;
-      if (watch[peer].Gone(port.AliveWriters(peer), cur.grace_s) &&
+      const bool gone = watch[peer].Gone(port.AliveWriters(peer), cur.grace_s);
+      if (gone && (!got || cur.peer_any_pass) &&
           (!cur.peer_needs_empty || port.Queued(cur.input) == 0)) {
         end(mission::WaitEnd::kPeerGone, peer);
         break;

@@ -85,6 +85,7 @@ struct Wait {
   bool peer_needs_empty = true;  // gone only once the input holds nothing more
   Peer peer2 = Peer::kNone;    // a second peer watched the same way (realtime sensors)
   int tick = 0;                // kWallTime: wait until this tick's wall time (realtime)
+  bool peer_any_pass = false;  // a gone peer ends the wait even while samples still come
 };
 
 enum class WaitEnd { kExpired, kPeerGone, kShutdown };

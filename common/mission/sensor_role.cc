@@ -186,6 +186,7 @@ Progress SensorRole::Realtime() {
       // Both peers are watched on every pass; the actor is gone only once its samples are in.
       Wait w{Input::kAny, truths_, options_.wait_s, Peer::kField, 3.0, false};
       w.peer2 = Peer::kActor;
+      w.peer_any_pass = true;
       return Progress::Waiting(w);
     }
     ++truths_;
