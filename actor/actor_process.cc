@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "actor/actor_ports.h"
+#include "config/mission_setup.h"
 #include "mission/actor_role.h"
 #include "record/ipast_json.h"
 #include "runtime/driver.h"
@@ -46,7 +47,7 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::ActorRole& 
 int RestartedParticipantId(int k) { return 60 + (k - 1) % 40; }
 
 int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
-  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const mission::MissionSetup m = config::MakeMission(sc);
   const bool realtime = o.realtime_factor > 0.0;
   // Resumed: the checkpoint is read first, as it also says which restart this is (unless the
   // launcher did), hence the participant id.

@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "config/mission_setup.h"
 #include "mission/field_role.h"
 #include "record/ipast_json.h"
 #include "runtime/driver.h"
@@ -116,7 +117,7 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& 
 }  // namespace
 
 int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
-  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const mission::MissionSetup m = config::MakeMission(sc);
   const bool realtime = o.realtime_factor > 0.0;
   tr::Participant part(runtime::Participant(o));
   Ports ports(part, m.n_s, realtime, sc.ipast.dt_kf, o.realtime_factor);

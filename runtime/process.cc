@@ -1,14 +1,11 @@
 #include "runtime/process.h"
 
-#include "config/mission_setup.h"
 #include "runtime/peer_watch.h"
 
 #include <memory>
 #include <stdexcept>
 
 namespace ipas::runtime {
-
-mission::MissionSetup MissionFromScenario(const config::Scenario& sc) { return config::MakeMission(sc); }
 
 transport::ParticipantOptions Participant(const ProcessOptions& o) {
   transport::ParticipantOptions po;

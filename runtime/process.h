@@ -1,4 +1,4 @@
-// What every mission process shares: the mission built from the scenario, the DDS participant
+// What every mission process shares: the DDS participant from the process options, the log
 // from the process options, the log port (spdlog), the bounds on leaving.
 #pragma once
 
@@ -14,9 +14,6 @@
 #include "transport/participant.h"
 
 namespace ipas::runtime {
-
-// The mission of a scenario (it owns its problem), for either kind.
-mission::MissionSetup MissionFromScenario(const config::Scenario& sc);
 
 transport::ParticipantOptions Participant(const ProcessOptions& o);
 

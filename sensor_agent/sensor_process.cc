@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "config/mission_setup.h"
 #include "mission/sensor_role.h"
 #include "runtime/consensus_link.h"
 #include "runtime/driver.h"
@@ -88,7 +89,7 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
 }  // namespace
 
 int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
-  const mission::MissionSetup m = runtime::MissionFromScenario(sc);
+  const mission::MissionSetup m = config::MakeMission(sc);
   const int id = o.sensor_id;
   const bool realtime = o.realtime_factor > 0.0;
   if (id < 0 || id >= m.n_s) return runtime::FailWith("--id out of range");

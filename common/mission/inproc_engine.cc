@@ -34,12 +34,6 @@ struct Wires {
   memory::Journal journal;
 };
 
-class NoLog : public virtual LogPort {
- public:
-  void Info(const std::string&) override {}
-  void Warn(const std::string&) override {}
-};
-
 class FieldWire final : public FieldPorts {
  public:
   explicit FieldWire(Wires& w) : w_(w) {}
