@@ -1,5 +1,5 @@
 // What every mission process shares: the DDS participant from the process options, the log
-// from the process options, the log port (spdlog), the bounds on leaving.
+// port (spdlog), the bounds on leaving.
 #pragma once
 
 #include <chrono>
