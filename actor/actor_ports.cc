@@ -45,8 +45,7 @@ void Ports::Strike(const SensorFault& f) { runtime::StrikeProcess(f.tick, f); }
 std::optional<mission::FromWriter<SensorReport>> Ports::TakeReport() {
   std::optional<tr::FromWriter<msg::SensorReport>> r = std::move(held_report_);
   held_report_.reset();
-  // An empty reader is not asked (a take with a zero timeout still waits on a futex).
-  if (!r && report_r.queued() > 0) r = report_r.TakeFrom(std::chrono::milliseconds(0));
+  if (!r) r = report_r.TakeFrom(std::chrono::milliseconds(0));
   if (!r) return std::nullopt;
   auto [it, fresh] = writer_ids_.emplace(r->writer, static_cast<long>(writer_ids_.size()));
   if (fresh) writers_[it->second] = r->writer;
@@ -56,7 +55,7 @@ std::optional<mission::FromWriter<SensorReport>> Ports::TakeReport() {
 std::optional<mission::ClockTick> Ports::TakeClock() {
   std::optional<msg::ClockTick> c = std::move(held_clock_);
   held_clock_.reset();
-  if (!c && clock_r.queued() > 0) c = clock_r.Take(std::chrono::milliseconds(0));
+  if (!c) c = clock_r.Take(std::chrono::milliseconds(0));
   if (!c) return std::nullopt;
   return runtime::FromWire(*c);
 }

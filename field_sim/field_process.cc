@@ -59,7 +59,11 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
   }
   bool PublishClock(const mission::ClockTick& c) override { return clock_w.Write(runtime::ToWire(c)); }
   bool ActorGone() override { return actor_watch_.Gone(done_r.alive_writers(), runtime::kGoneGrace); }
-  void TickBegan(int) override { t_tick_ = Clock::now(); }
+  void TickBegan(int) override {
+    const Clock::time_point now = Clock::now();
+    if (!tick_us.empty()) period_us.push_back(std::chrono::duration<double, std::micro>(now - t_tick_).count());
+    t_tick_ = now;
+  }
   void TickTaken(int) override {
     tick_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t_tick_).count());
   }
@@ -87,6 +91,9 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
   runtime::HeldReader<msg::Plan> plan_r;
   Clock::time_point t_first;
   std::vector<double> tick_us;  // lockstep, per tick: first truth sample written to tick-done
+  // Lockstep, per tick after the first: one tick's start to the next's (the whole cycle the
+  // field sees, its own work between a tick-done and the next samples included).
+  std::vector<double> period_us;
   double ticks_wall_s = 0.0;
 
  private:
@@ -105,11 +112,12 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& 
   out["time_mode"] = realtime ? "realtime" : "lockstep";
   out["dropped_samples"] = role.inbound().ToJson();
   if (realtime) out["realtime_factor"] = o.realtime_factor;
-  std::vector<double>& t = ports.tick_us;
-  if (!t.empty()) {
+  for (auto [v, key] : {std::pair{&ports.tick_us, "tick_wall_us"}, {&ports.period_us, "tick_period_wall_us"}}) {
+    std::vector<double>& t = *v;
+    if (t.empty()) continue;
     std::sort(t.begin(), t.end());
-    out["tick_wall_us_median"] = t[t.size() / 2];
-    out["tick_wall_us_p90"] = t[t.size() * 9 / 10];
+    out[std::string(key) + "_median"] = t[t.size() / 2];
+    out[std::string(key) + "_p90"] = t[t.size() * 9 / 10];
   }
   return out;
 }

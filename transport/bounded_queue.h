@@ -37,11 +37,16 @@ class BoundedQueue {
     return true;
   }
 
-  // The oldest item, waiting at most `timeout` for one; nullopt when none came in time.
+  // The oldest item, waiting at most `timeout` for one; nullopt when none came in time. A zero
+  // (or negative) timeout never enters the condition variable: a wait with a deadline already
+  // past is still a futex call that can switch the thread out, several times a lockstep tick.
   template <class Rep, class Period>
   std::optional<T> Pop(std::chrono::duration<Rep, Period> timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
-    if (!ready_.wait_for(lock, timeout, [this] { return !items_.empty(); })) return std::nullopt;
+    if (items_.empty()) {
+      if (timeout <= timeout.zero()) return std::nullopt;
+      if (!ready_.wait_for(lock, timeout, [this] { return !items_.empty(); })) return std::nullopt;
+    }
     T item = std::move(items_.front());
     items_.pop_front();
     return item;

@@ -106,11 +106,13 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
   PrintAndRecord(sc, problem, r, dir, "dist", quiet, rec, extra);
   const double ticks_s = referee.value("ticks_wall_s", 0.0);
   std::printf("distributed mission: %zu processes, %d ticks in %.2f s wall (%.0f us per tick "
-              "overall; lockstep alone %.0f us per tick, median tick %.0f us, p90 %.0f us; the "
-              "actor's compute %.0f us per tick mean, median %.0f us)\n",
+              "overall; lockstep alone %.0f us per tick, median tick %.0f us, p90 %.0f us, "
+              "tick to tick median %.0f us, p90 %.0f us; the actor's compute %.0f us per tick "
+              "mean, median %.0f us)\n",
               lr.names.size(), r.final_tick + 1, wall_s, 1e6 * wall_s / (r.final_tick + 1),
               1e6 * ticks_s / (r.final_tick + 1), referee.value("tick_wall_us_median", 0.0),
-              referee.value("tick_wall_us_p90", 0.0), actor_out.value("compute_wall_us_mean", 0.0),
+              referee.value("tick_wall_us_p90", 0.0), referee.value("tick_period_wall_us_median", 0.0),
+              referee.value("tick_period_wall_us_p90", 0.0), actor_out.value("compute_wall_us_mean", 0.0),
               actor_out.value("compute_wall_us_median", 0.0));
   PrintOutcome(sc, r, dir, quiet);
   return r.outcome == "arrived" ? 0 : (r.outcome == "plan_fail" ? 3 : 1);
