@@ -111,6 +111,9 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& 
   out["ticks"] = role.last_tick() + 1;
   out["time_mode"] = realtime ? "realtime" : "lockstep";
   out["dropped_samples"] = role.inbound().ToJson();
+  // Truth samples written per sensor, and those withheld from sensors the mission had dropped.
+  out["truth_written"] = role.written();
+  out["truth_withheld"] = role.withheld();
   if (realtime) out["realtime_factor"] = o.realtime_factor;
   for (auto [v, key] : {std::pair{&ports.tick_us, "tick_wall_us"}, {&ports.period_us, "tick_period_wall_us"}}) {
     std::vector<double>& t = *v;
@@ -150,6 +153,7 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
   spdlog::info("ticks 0..{} in {:.3f} s wall", role.last_tick(), ports.ticks_wall_s);
+  for (int id = 0; id < m.n_s; ++id) spdlog::info("DEBUG truth writer {} matched {}", id, ports.truth_w[id]->matched());
   ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   if (role.inbound().counter().total() > 0)
     spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());

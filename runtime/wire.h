@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -140,6 +141,7 @@ inline mission::TickDone FromWire(const msg::ActorTickDone& w) {
   d.done = w.done();
   d.n_plans = w.n_plans();
   d.actor_vertex = w.actor_vertex();
+  for (int32_t id : w.dropped()) d.dropped.push_back(id);
   return d;
 }
 
@@ -152,6 +154,7 @@ inline msg::ActorTickDone ToWire(const mission::TickDone& d) {
   w.done(d.done);
   w.n_plans(d.n_plans);
   w.actor_vertex(d.actor_vertex);
+  w.dropped(std::vector<int32_t>(d.dropped.begin(), d.dropped.end()));
   return w;
 }
 

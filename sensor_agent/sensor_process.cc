@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "config/mission_setup.h"
@@ -110,10 +112,25 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   mission::SensorRole role(m, m.Sensors().at(id), ports, ro);
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
-  spdlog::info("{} reports, {} measurements{}", role.reports(), role.measurements(),
-               role.skipped() ? ", " + std::to_string(role.skipped()) + " ticks skipped (moved)" : "");
+  spdlog::info("{} reports, {} measurements{}{}", role.reports(), role.measurements(),
+               role.skipped() ? ", " + std::to_string(role.skipped()) + " ticks skipped (moved)" : "",
+               role.presence_reports()
+                   ? ", " + std::to_string(role.presence_reports()) + " presence reports while dropped"
+                   : "");
   if (role.inbound().counter().total() > 0)
     spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());
+  if (!o.out.empty()) {
+    nlohmann::json out;
+    out["sensor"] = id;
+    out["reports"] = role.reports();
+    out["measurements"] = role.measurements();
+    out["skipped_ticks"] = role.skipped();
+    out["presence_reports"] = role.presence_reports();
+    out["dropped_samples"] = role.inbound().ToJson();
+    std::ofstream f(o.out);
+    f << out.dump() << '\n';
+    if (!f.flush()) return runtime::FailWith("cannot write " + o.out);
+  }
   // Leave only once the actor has the last report.
   ports.report_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   return 0;

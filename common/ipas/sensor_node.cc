@@ -22,6 +22,17 @@ bool SensorNode::Measures(int tick) const {
   return !stood_down_ && tick >= arrive_tick_ && tick % m_ticks_ == 0;
 }
 
+SensorReport SensorNode::Presence(int tick) {
+  SensorReport r;
+  r.sensor_id = id_;
+  r.seq = reports_++;
+  r.tick = tick;
+  r.vertex = vertex_;
+  r.assigned_basis = assigned_;
+  r.state = SensorState::kIdle;
+  return r;
+}
+
 SensorReport SensorNode::Report(int tick, double true_threat) {
   SensorReport r;
   r.sensor_id = id_;

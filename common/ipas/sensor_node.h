@@ -20,6 +20,9 @@ class SensorNode {
   bool Measures(int tick) const;
   // The report of this tick; `true_threat` is the field's c at vertex() when Measures(tick).
   SensorReport Report(int tick, double true_threat);
+  // A report of this tick without a measurement (a dropped sensor's presence: it has no sample);
+  // its noise stream is not drawn.
+  SensorReport Presence(int tick);
 
  private:
   int id_, vertex_, assigned_;

@@ -82,12 +82,16 @@ bool ActorRole::Complete() const {
   return true;
 }
 
-void ActorRole::TakeLockstepReports() {
-  // Membership by liveliness too (faults section): a sensor whose report writer has lapsed is
-  // not waited for.
+// Membership by liveliness too (faults section): a sensor whose report writer has lapsed is
+// not waited for.
+void ActorRole::UpdateLapsed() {
   if (Timed())
     for (int id = 0; id < m_.n_s; ++id)
       lapsed_[id] = sensor_writer_[id] && ports_.WriterLapsed(*sensor_writer_[id]);
+}
+
+void ActorRole::TakeLockstepReports() {
+  UpdateLapsed();
   while (std::optional<FromWriter<SensorReport>> r = ports_.TakeReport()) {
     const SensorReport& rep = r->sample;
     ++progress_;
@@ -152,6 +156,8 @@ TickDone ActorRole::MakeTickDone(int tick, const ActorStep& step, bool is_done) 
   d.done = is_done;
   d.n_plans = static_cast<int>(core_->PlanCount());
   d.actor_vertex = core_->Position();
+  for (int id = 0; id < m_.n_s; ++id)
+    if (!core_->SensorAlive(id)) d.dropped.push_back(id);
   return d;
 }
 
@@ -283,7 +289,7 @@ void ActorRole::Finish() {
 // came by then: one tick period for them to arrive; later ones land at the next tick.
 std::optional<Progress> ActorRole::RealtimeClock() {
   std::optional<ClockTick> c;
-  while ((c = ports_.TakeClock()) && !(c->tick > k_ || c->stop)) {
+  while ((c = ports_.TakeClock()) && !(in_.Admit(in_.Clock(*c)) && (c->tick > k_ || c->stop))) {
   }
   if (!c) return Progress::Waiting({Input::kClock, k_, options_.wait_s, Peer::kField, 3.0, false});
   clock_stopped_ = c->stop && c->tick <= k_;

@@ -81,6 +81,7 @@ class ActorRole {
   bool Publish(int tick, const TickDone& d);
   TickDone MakeTickDone(int tick, const ActorStep& step, bool is_done) const;
   void Finish();
+  void UpdateLapsed();
   bool Timed() const { return m_.faults_present && k_ > 0; }
 
   const MissionSetup& m_;

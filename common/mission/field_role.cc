@@ -6,7 +6,15 @@
 namespace ipas::mission {
 
 FieldRole::FieldRole(const MissionSetup& m, FieldPorts& ports, const RoleOptions& options)
-    : m_(m), ports_(ports), options_(options), truth_(MakeTruth(m)), shadow_(m.Sensors()), in_(m) {}
+    : m_(m),
+      ports_(ports),
+      options_(options),
+      truth_(MakeTruth(m)),
+      shadow_(m.Sensors()),
+      dropped_(static_cast<std::size_t>(m.n_s), false),
+      was_dropped_(dropped_),
+      written_(static_cast<std::size_t>(m.n_s), 0),
+      in_(m) {}
 
 Progress FieldRole::Fail(const std::string& why) {
   failure_ = why;
@@ -15,6 +23,11 @@ Progress FieldRole::Fail(const std::string& why) {
 }
 
 bool FieldRole::SendTruth(const SensorNode& s, int tick, bool revised) {
+  if (dropped_[s.id()]) {
+    ++withheld_;
+    return true;
+  }
+  ++written_[s.id()];
   TruthSample t;
   t.sensor_id = s.id();
   t.tick = tick;
@@ -29,6 +42,9 @@ void FieldRole::Apply(const TickDone& d) {
   for (const SensorCommand& c : d.commands)
     if (c.sensor_id >= 0 && c.sensor_id < m_.n_s) shadow_[c.sensor_id].OnCommand(c);
   n_plans_ = std::max(n_plans_, d.n_plans);
+  was_dropped_ = dropped_;
+  std::fill(dropped_.begin(), dropped_.end(), false);
+  for (int id : d.dropped) dropped_[id] = true;  // ids checked by Inbound::TickDone
   actor_done_ = actor_done_ || d.done;
 }
 
@@ -42,10 +58,8 @@ void FieldRole::WaitEnded(WaitEnd why, Peer) {
     last_ = std::min(k_, m_.final_tick);  // realtime: a shutdown ends the ticks cleanly
     phase_ = Phase::kStop;
   } else if (phase_ == Phase::kTickDone) {
-    const std::string what = "the tick-done of tick " + std::to_string(k_);
-    Fail("mission aborted: " + (why == WaitEnd::kPeerGone
-                                    ? "the actor is gone (its liveliness lapsed) while waiting for " + what
-                                    : "no " + what + " within the bound"));
+    Fail("mission aborted: " + WaitEndedReason(why, "the tick-done of tick " + std::to_string(k_),
+                                               "the actor", options_.wait_s));
   } else if (phase_ == Phase::kPlans) {
     Fail("plans missing");
   } else {
@@ -116,11 +130,13 @@ std::optional<Progress> FieldRole::LockstepTickDone() {
     return std::nullopt;
   }
   if (k_ < m_.final_tick) {
-    std::vector<bool> commanded(m_.n_s, false);
+    // Revised: the commanded sensors, and those taken back (their sample of k+1 was withheld).
+    std::vector<bool> revise = was_dropped_;
     for (const SensorCommand& c : d->commands)
-      if (c.sensor_id >= 0 && c.sensor_id < m_.n_s) commanded[c.sensor_id] = true;
+      if (c.sensor_id >= 0 && c.sensor_id < m_.n_s) revise[c.sensor_id] = true;
     for (const SensorNode& s : shadow_)
-      if (commanded[s.id()] && !SendTruth(s, k_ + 1, true)) return Fail("cannot write a truth sample");
+      if (revise[s.id()] && !dropped_[s.id()] && !SendTruth(s, k_ + 1, true))
+        return Fail("cannot write a truth sample");
   }
   NextTick(Phase::kAdvance);
   return std::nullopt;

@@ -3,7 +3,9 @@
 // tick k+1's truth samples go out (from the commands known so far) before tick k's tick-done is
 // taken; the sensors that tick-done commands get a revised sample of tick k+1. After the last
 // tick: the stop tick, then every plan the actor published is scored. Realtime: ticks follow
-// the wall clock and nobody waits. Pure: core only; the world is behind FieldPorts.
+// the wall clock and nobody waits. A sensor the latest tick-done lists as dropped is written
+// nothing; one that leaves the list gets its next sample as a revised one. Pure: core only; the
+// world is behind FieldPorts.
 #pragma once
 
 #include <map>
@@ -32,6 +34,10 @@ class FieldRole {
   int plans_scored() const { return static_cast<int>(plans_.size()); }
   const Inbound& inbound() const { return in_; }
   const Truth& truth() const { return *truth_; }
+  // Truth samples written to each sensor (revised ones included), and those not written to a
+  // dropped sensor.
+  const std::vector<long>& written() const { return written_; }
+  long withheld() const { return withheld_; }
   long progress() const { return progress_; }
 
  private:
@@ -42,6 +48,7 @@ class FieldRole {
   std::optional<Progress> RealtimeTick();
   std::optional<Progress> Plans();
   void NextTick(Phase next);
+  // Writes s its sample of `tick` unless it is dropped.
   bool SendTruth(const SensorNode& s, int tick, bool revised);
   void Apply(const TickDone& d);
   void KeepPlans();
@@ -51,6 +58,10 @@ class FieldRole {
   RoleOptions options_;
   std::unique_ptr<Truth> truth_;
   std::vector<SensorNode> shadow_;  // where each sensor is, advanced by the same commands
+  // Dropped by the latest tick-done, and by the one before it.
+  std::vector<bool> dropped_, was_dropped_;
+  std::vector<long> written_;
+  long withheld_ = 0;
   std::map<int, PlanRecord> plans_;
   Inbound in_;
   Phase phase_ = Phase::kStart;

@@ -1,6 +1,7 @@
 #include "mission/inbound.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ipas::mission {
 
@@ -10,6 +11,17 @@ Inbound::Inbound(const MissionSetup& m) {
   lim_.n_p = m.problem->basis.size();
   lim_.min_tick = 0;
   lim_.max_tick = m.final_tick;
+  is_static_ = m.is_static;
+  dt_kf_ = m.ipast.dt_kf;
+}
+
+Reject Inbound::Clock(const ClockTick& c) const {
+  if (c.tick < 0) return Reject::kNegativeTick;
+  if (c.tick > lim_.max_tick) return Reject::kFutureTick;
+  if (!std::isfinite(c.time_s)) return Reject::kNonFinite;
+  const double want = is_static_ ? 0.0 : c.tick * dt_kf_;
+  if (std::abs(c.time_s - want) > 1e-9 * std::max(1.0, std::abs(want))) return Reject::kInconsistent;
+  return Reject::kOk;
 }
 
 ValidationLimits Inbound::Window(int lo, int hi) const {
@@ -29,6 +41,12 @@ Reject Inbound::TickDone(const mission::TickDone& d, int tick) const {
     if (const Reject r = ValidateCommand(c, Window(tick, tick)); r != Reject::kOk) return r;
     if (c.sensor_id <= last) return Reject::kInconsistent;
     last = c.sensor_id;
+  }
+  last = -1;
+  for (int id : d.dropped) {
+    if (id < 0 || id >= lim_.n_s) return Reject::kUnknownSensor;
+    if (id <= last) return Reject::kInconsistent;
+    last = id;
   }
   return Reject::kOk;
 }

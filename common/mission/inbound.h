@@ -19,8 +19,12 @@ class Inbound {
   // Counts r (kOk is not counted); whether the sample is to be used.
   bool Admit(Reject r) { return counter_.Admit(r); }
   // A tick-done expected for tick `tick`: that tick (else stale or future), n_plans >= 0, every
-  // command valid and issued at that tick, at most one per sensor (sorted by id).
+  // command valid and issued at that tick, at most one per sensor (sorted by id), the dropped
+  // sensors known ids, sorted, each once.
   Reject TickDone(const mission::TickDone& d, int tick) const;
+  // A clock tick: a tick of the mission (else negative or future), its time_s that tick's
+  // simulated time (k dt_kf; 0 for static IPAS), finite (else inconsistent or non-finite).
+  Reject Clock(const ClockTick& c) const;
   // A tick-done of any tick of the mission, valid for its own tick (realtime; after the end).
   bool AdmitAnyTickDone(const mission::TickDone& d);
   const RejectCounter& counter() const { return counter_; }
@@ -29,6 +33,8 @@ class Inbound {
 
  private:
   ValidationLimits lim_;
+  bool is_static_ = false;
+  double dt_kf_ = 0.0;
   RejectCounter counter_;
 };
 

@@ -10,6 +10,7 @@
 // Pure: core only; no DDS.
 #pragma once
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct TickDone {
   bool done = false;
   int n_plans = 0;                      // plans published so far
   int actor_vertex = -1;                // where the actor is (-1: static IPAS)
+  // Sensors the mission has dropped (sorted): the field simulator writes them no truth sample
+  // from the next one on; a dropped sensor that is alive sends, for each tick, a report without
+  // a measurement (its presence) instead of waiting for a sample, until it is taken back.
+  std::vector<int> dropped;
 };
 
 // field simulator -> sensor k, once per tick (and again, revised, when the tick's tick-done
@@ -89,6 +94,22 @@ struct Wait {
 };
 
 enum class WaitEnd { kExpired, kPeerGone, kShutdown };
+
+// Why a wait for `what` (from `peer`) ended without it, as the sentence a failure says.
+inline std::string WaitEndedReason(WaitEnd why, const std::string& what, const std::string& peer,
+                                   double bound_s) {
+  switch (why) {
+    case WaitEnd::kPeerGone:
+      return peer + " is gone (its liveliness lapsed) while waiting for " + what;
+    case WaitEnd::kShutdown:
+      return "stopped by a signal while waiting for " + what;
+    case WaitEnd::kExpired:
+      break;
+  }
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", bound_s);
+  return what + " did not come within " + b + " s";
+}
 
 struct Progress {
   bool finished = false;

@@ -1,18 +1,9 @@
 #include "mission/sensor_role.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace ipas::mission {
-
-namespace {
-
-// Why a wait for a peer ended without its sample.
-std::string NoSample(const std::string& what, const std::string& peer, bool gone) {
-  return gone ? peer + " is gone (its liveliness lapsed) while waiting for " + what
-              : "no " + what + " within the bound";
-}
-
-}  // namespace
 
 SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports,
                        const RoleOptions& options)
@@ -52,10 +43,12 @@ void SensorRole::WaitEnded(WaitEnd why, Peer who) {
   const bool gone = why == WaitEnd::kPeerGone;
   switch (phase_) {
     case Phase::kTickDone:
-      Fail(NoSample("the tick-done of tick " + std::to_string(k_ - 1), "the actor", gone));
+      Fail(WaitEndedReason(why, "the tick-done of tick " + std::to_string(k_ - 1), "the actor",
+                           options_.wait_s));
       break;
     case Phase::kTruth:
-      Fail(NoSample("the truth sample of tick " + std::to_string(k_), "the field simulator", gone));
+      Fail(WaitEndedReason(why, "the truth sample of tick " + std::to_string(k_),
+                           "the field simulator", options_.wait_s));
       break;
     case Phase::kConsensus:
       Fail(step_.Missing());
@@ -84,6 +77,9 @@ std::optional<Progress> SensorRole::TakeTickDone() {
   done_ = *d;
   commanded_ = false;
   for (const SensorCommand& c : done_.commands) commanded_ = commanded_ || c.sensor_id == id_;
+  was_dropped_ = dropped_;
+  dropped_ = std::find(done_.dropped.begin(), done_.dropped.end(), id_) != done_.dropped.end();
+  expect_revised_ = commanded_ || was_dropped_;
   phase_ = Phase::kApply;
   if (filter_) {
     // Tick k-1's network step: predict, this sensor's measurement (none if the tick-done
@@ -111,12 +107,21 @@ std::optional<Progress> SensorRole::Faults() {
   return std::nullopt;
 }
 
-// Tick k's truth sample (the revised one when the tick-done commanded this sensor), the report.
+// Tick k's truth sample (the revised one when expected), the report; dropped, its presence.
 std::optional<Progress> SensorRole::TakeTruth() {
+  if (dropped_) {
+    const SensorReport r = node_.Presence(k_);
+    if (!ports_.PublishReport(r)) return Fail("cannot write a report");
+    last_report_ = r;
+    ++presence_reports_;
+    ++k_;
+    phase_ = Phase::kTickDone;
+    return std::nullopt;
+  }
   std::optional<TruthSample> t;
   while ((t = ports_.TakeTruth()) &&
          !(in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick))) && t->tick == k_ &&
-           t->revised == commanded_)) {
+           t->revised == expect_revised_)) {
   }
   if (!t) return Progress::Waiting({Input::kTruth, k_, options_.wait_s, Peer::kField});
   Report(k_, t->c);
@@ -176,7 +181,8 @@ Progress SensorRole::Realtime() {
   };
   for (;;) {
     bool done = take_done();
-    while (std::optional<ClockTick> c = ports_.TakeClock()) done = c->stop || done;
+    while (std::optional<ClockTick> c = ports_.TakeClock())
+      if (in_.Admit(in_.Clock(*c))) done = c->stop || done;
     if (done) {
       phase_ = Phase::kDone;
       return Progress::Done();

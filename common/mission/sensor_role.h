@@ -2,7 +2,10 @@
 // in-process engine and in its DDS process. Lockstep, at tick k: take tick k-1's tick-done (its
 // commands for this sensor apply; in a network mode tick k-1's consensus step runs first), an
 // injected fault strikes, take tick k's truth sample (the revised one when the tick-done
-// commanded this sensor), report. Realtime: report whatever tick the field is at; commands
+// commanded this sensor, or tick k-2's dropped it and tick k-1's took it back), report. A sensor
+// tick k-1's tick-done lists as dropped gets no sample of tick k: it reports its presence (no
+// measurement) so that the actor can take it back. Realtime: report whatever tick the field is
+// at; commands
 // apply as they come. Pure: core only; the world is behind SensorPorts.
 #pragma once
 
@@ -37,6 +40,7 @@ class SensorRole {
   int reports() const { return reports_; }
   int measurements() const { return measurements_; }
   int skipped() const { return skipped_; }
+  int presence_reports() const { return presence_reports_; }  // sent while dropped
   const Inbound& inbound() const { return in_; }
   const estimation::NetworkNode* filter() const { return filter_.get(); }
   const ConsensusStep& consensus() const { return step_; }
@@ -63,6 +67,10 @@ class SensorRole {
   Phase phase_;
   int k_ = 0;
   bool commanded_ = false;
+  // Whether the latest tick-done, and the one before it, dropped this sensor; whether tick k's
+  // sample is a revised one.
+  bool dropped_ = false, was_dropped_ = false, expect_revised_ = false;
+  int presence_reports_ = 0;
   TickDone done_;  // the tick-done being applied
   SensorReport last_report_;
   std::unique_ptr<estimation::NetworkNode> filter_;

@@ -39,6 +39,18 @@ case "$case_name" in
     grep -q '"event":"fault","kind":"kill","process":"sensor","sensor":1,"t":6.0,"tick":120' "$tmp/d/events.jsonl" || fail "the fault is not in the record"
     grep -q '"change":"lost","event":"membership","reason":"no report","sensor":1,"t":6.0,"tick":120' "$tmp/d/events.jsonl" || fail "the loss is not in the record"
     grep -q "sensor agent ended early" "$tmp/d.log" || fail "the launcher did not report the dead sensor"
+    # Nothing is written to the dropped sensor: its last samples are those of ticks 120 and 121
+    # (the look-ahead one, sent before tick 120's tick-done dropped it); the others get all.
+    /usr/bin/python3 - "$tmp/d/referee.json" <<'PY' || fail "the field simulator wrote to the dropped sensor"
+import json, sys
+r = json.load(open(sys.argv[1]))
+w, ticks = r["truth_written"], r["ticks"]
+print(f"truth samples written per sensor: {w} over {ticks} ticks; withheld: {r['truth_withheld']}")
+if w[1] > 122 + 5:  # ticks 0-121 and at most a few revised samples
+    sys.exit(f"sensor 1 got {w[1]} samples after its loss at tick 120")
+if min(w[0], w[2]) < ticks or r["truth_withheld"] < ticks - 125:
+    sys.exit("the live sensors did not get every tick, or the withheld count is off")
+PY
     # No reconfiguration after the loss commands sensor 1.
     /usr/bin/python3 - "$tmp/d/events.jsonl" <<'PY' || fail "a lost sensor was commanded"
 import json, sys

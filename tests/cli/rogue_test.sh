@@ -27,21 +27,20 @@ sleep 1.5
 "$ipas" run "$scen" --domain "$domain" --start-delay 2 --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1 || { cat "$tmp/d.log"; fail "mission under attack failed"; }
 kill "$rp" 2>/dev/null; wait "$rp" 2>/dev/null
 /usr/bin/python3 "$src/tests/cli/record_compare.py" "$tmp/d" "$tmp/clean" --ignore engine --ignore dropped_samples || fail "the bad samples changed the mission"
-cat "$tmp"/d/logs/sensor_*.log > "$tmp/sensors.log"
-/usr/bin/python3 - "$tmp/d/summary.json" "$tmp/rogue.json" "$tmp/sensors.log" "$n_kinds" <<'PY' || fail "bad samples were not all dropped and counted"
-import json, re, sys
+/usr/bin/python3 - "$tmp/d/summary.json" "$tmp/rogue.json" "$n_kinds" <<'PY' || fail "bad samples were not all dropped and counted"
+import json, sys
 summary = json.load(open(sys.argv[1]))
 rogue = json.load(open(sys.argv[2]))
 dropped = summary.get("dropped_samples", {})
 actor, field = dropped.get("actor", {}), dropped.get("field_sim", {})
-sensors = {}
-for m in re.finditer(r"dropped samples: (.*)", open(sys.argv[3]).read()):
-    for kv in m.group(1).split():
-        k, v = kv.split("=")
-        sensors[k] = sensors.get(k, 0) + int(v)
+sensors = {}  # the sensors' counts, in the record (summed over the sensors)
+for name, counts in dropped.items():
+    if name.startswith("sensor_"):
+        for k, v in counts.items():
+            sensors[k] = sensors.get(k, 0) + v
 sent = {k["name"]: k["sent"] for k in rogue["kinds"]}
 print(f"rogue: {len(sent)} kinds, {sum(sent.values())} samples sent")
-if len(sent) != int(sys.argv[4]) or min(sent.values()) == 0:
+if len(sent) != int(sys.argv[3]) or min(sent.values()) == 0:
     sys.exit("the rogue did not send every kind")
 print(f"dropped by the actor: {actor}")
 print(f"dropped by the field simulator: {field}")

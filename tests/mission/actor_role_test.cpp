@@ -137,6 +137,38 @@ TEST(ActorRole, ALapsedReportWriterIsNotWaitedFor) {
   EXPECT_TRUE(h.ports.log.Warned("sensor 1 lost at tick 1: no report, its liveliness lapsed"));
 }
 
+// Every tick-done from the loss on lists the dropped sensor (the field writes it nothing); its
+// presence report (no measurement: it has no sample) brings it back.
+TEST(ActorRole, TickDonesListADroppedSensorUntilItsPresenceBringsItBack) {
+  Harness h(/*faults=*/true);
+  h.Start();
+  h.SendAll(0);
+  h.Step();
+  ASSERT_EQ(h.ports.done.size(), 1u);
+  EXPECT_TRUE(h.ports.done[0].dropped.empty());
+  h.Send(1, {0});
+  h.Step();
+  h.actor->WaitEnded(mission::WaitEnd::kExpired, mission::Peer::kNone);
+  h.Step();
+  ASSERT_EQ(h.ports.done.size(), 2u);
+  EXPECT_FALSE(h.actor->core().SensorAlive(1));
+  EXPECT_EQ(h.ports.done[1].dropped, std::vector<int>{1});
+  for (int k = 2; k <= 3; ++k) {
+    h.Send(k, {0});
+    h.Step();
+    ASSERT_EQ(h.ports.done.size(), static_cast<std::size_t>(k + 1));
+    EXPECT_EQ(h.ports.done[k].dropped, std::vector<int>{1}) << "tick " << k;
+  }
+  h.world->Report(1, 1);  // the sensor's own tick 1 (never delivered)
+  h.Send(4, {0});
+  h.ports.reports.push_back({h.world->sensors[1].Presence(4), 1});
+  h.Step();
+  ASSERT_EQ(h.ports.done.size(), 5u);
+  EXPECT_TRUE(h.actor->core().SensorAlive(1));
+  EXPECT_TRUE(h.ports.log.Warned("sensor 1 back at tick 4"));
+  EXPECT_TRUE(h.ports.done[4].dropped.empty());
+}
+
 TEST(ActorRole, LateDuplicateFutureAndForgedReportsAreRefusedAndCounted) {
   Harness h;
   h.Start();

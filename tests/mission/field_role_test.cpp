@@ -60,6 +60,54 @@ TEST(FieldRole, SendsTickKPlusOneBeforeTickKsTickDoneAndRevisesCommandedSensors)
   EXPECT_TRUE(t2.measure);
 }
 
+// A tick-done that drops a sensor: nothing is written to it from the next sample on, while the
+// others go on; when it leaves the list, its next sample comes revised (the plain one was
+// withheld), and from then on as before.
+TEST(FieldRole, WritesNothingToADroppedSensorAndRevisesItsFirstSampleBack) {
+  const mission::MissionSetup m = test_support::MissionOf("ipast_illustrative.yaml");
+  ASSERT_EQ(m.n_s, 2);
+  ScriptedField ports;
+  FieldRole role(m, ports, {});
+  role.Advance();  // ticks 0 and 1 out
+  auto count = [&](int id, int tick, bool revised) {
+    int n = 0;
+    for (const mission::TruthSample& t : ports.truth)
+      n += t.sensor_id == id && t.tick == tick && t.revised == revised;
+    return n;
+  };
+  auto done = [&](int tick, std::vector<int> dropped) {
+    mission::TickDone d;
+    d.tick = tick;
+    d.dropped = std::move(dropped);
+    ports.done.push_back(d);
+    role.Advance();
+  };
+  done(0, {1});  // tick 2's plain samples: sensor 0 only
+  EXPECT_EQ(count(0, 2, false), 1);
+  EXPECT_EQ(count(1, 2, false), 0);
+  done(1, {1});
+  done(2, {1});
+  for (int k = 2; k <= 4; ++k) EXPECT_EQ(count(1, k, false) + count(1, k, true), 0) << k;
+  EXPECT_EQ(role.written()[1], 2);  // ticks 0 and 1, before the loss
+  EXPECT_EQ(role.written()[0], 5);  // ticks 0-4
+  EXPECT_EQ(role.withheld(), 3);    // sensor 1's plain samples of ticks 2-4
+  done(3, {});  // back: tick 4 revised for sensor 1 (its plain one was withheld), plain for 0
+  EXPECT_EQ(count(1, 4, true), 1);
+  EXPECT_EQ(count(1, 4, false), 0);
+  EXPECT_EQ(count(0, 4, false), 1);
+  EXPECT_EQ(count(0, 4, true), 0);
+  done(4, {});  // tick 5: plain for both, no revision
+  EXPECT_EQ(count(1, 5, false), 1);
+  EXPECT_EQ(count(1, 5, true), 0);
+  // A tick-done naming an unknown or unsorted sensor is refused and counted, not applied.
+  mission::TickDone bad;
+  bad.tick = 5;
+  bad.dropped = {7};
+  ports.done.push_back(bad);
+  role.Advance();
+  EXPECT_EQ(role.inbound().counter().count(Reject::kUnknownSensor), 1u);
+}
+
 TEST(FieldRole, AfterTheStopEveryPublishedPlanIsScored) {
   const mission::MissionSetup m = test_support::MissionOf("ipas_illustrative.yaml");
   ScriptedField ports;

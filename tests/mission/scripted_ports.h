@@ -67,6 +67,7 @@ class ScriptedSensor final : public mission::SensorPorts {
  public:
   std::deque<mission::TickDone> done;
   std::deque<mission::TruthSample> truth;
+  std::deque<mission::ClockTick> clock;
   std::vector<SensorReport> reports;
   std::vector<SensorFault> strikes;
   Logs log;
@@ -75,7 +76,7 @@ class ScriptedSensor final : public mission::SensorPorts {
   void Strike(const SensorFault& f) override { strikes.push_back(f); }
   std::optional<mission::TickDone> TakeTickDone() override { return Pop(done); }
   std::optional<mission::TruthSample> TakeTruth() override { return Pop(truth); }
-  std::optional<mission::ClockTick> TakeClock() override { return std::nullopt; }
+  std::optional<mission::ClockTick> TakeClock() override { return Pop(clock); }
   bool PublishReport(const SensorReport& r) override {
     reports.push_back(r);
     return true;

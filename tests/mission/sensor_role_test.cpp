@@ -3,6 +3,8 @@
 // tick-done, strikes its injected fault, and names what it waited for when a wait ends.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mission/sensor_role.h"
 #include "scripted_ports.h"
 
@@ -83,6 +85,80 @@ TEST(SensorRole, ACommandedSensorUsesTheRevisedSampleAndRefusesStaleTickDones) {
   EXPECT_EQ(h.ports.reports[1].z, want.z);
 }
 
+// Dropped by tick k-1's tick-done, a sensor gets no sample of tick k: it reports its presence
+// (no measurement, its noise stream not drawn) at once; taken back, its first sample is the
+// revised one (the field withheld the plain one).
+TEST(SensorRole, ADroppedSensorReportsItsPresenceAndTakesTheRevisedSampleBack) {
+  Harness h;
+  SensorRole role(h.m, h.m.Sensors()[0], h.ports, {});
+  SensorNode twin = h.m.Sensors()[0];
+  const int v = twin.vertex();
+  h.ports.truth.push_back(h.Truth(0, v, false));
+  role.Advance();
+  ASSERT_EQ(h.ports.reports.size(), 1u);
+  twin.Report(0, 0.4);
+  mission::TickDone d;
+  d.dropped = {0};
+  for (int k = 0; k <= 1; ++k) {  // ticks 1 and 2: presence only
+    d.tick = k;
+    h.ports.done.push_back(d);
+  }
+  mission::Progress p = role.Advance();
+  EXPECT_EQ(p.wait.input, Input::kTickDone);
+  EXPECT_EQ(p.wait.key, 3);
+  EXPECT_EQ(role.presence_reports(), 2);
+  ASSERT_EQ(h.ports.reports.size(), 3u);
+  for (int k = 1; k <= 2; ++k) {
+    const SensorReport& r = h.ports.reports[k];
+    EXPECT_EQ(r.tick, k);
+    EXPECT_FALSE(r.has_measurement);
+    EXPECT_EQ(r.vertex, v);
+    EXPECT_EQ(r.seq, k);
+  }
+  d.tick = 2;
+  d.dropped.clear();
+  h.ports.done.push_back(d);
+  // A stale plain sample of tick 1 (sent before the loss) and a plain one of tick 3 are passed
+  // over: tick 3's sample is the revised one.
+  h.ports.truth.push_back(h.Truth(1, v, false));
+  h.ports.truth.push_back(h.Truth(3, v, false, 9.0));
+  p = role.Advance();
+  EXPECT_EQ(p.wait.input, Input::kTruth);
+  EXPECT_EQ(h.ports.reports.size(), 3u);
+  h.ports.truth.push_back(h.Truth(3, v, true, 0.7));
+  role.Advance();
+  ASSERT_EQ(h.ports.reports.size(), 4u);
+  EXPECT_EQ(h.ports.reports[3].tick, 3);
+  twin.Presence(1);
+  twin.Presence(2);
+  EXPECT_EQ(h.ports.reports[3].z, twin.Report(3, 0.7).z);  // the noise stream went on unbroken
+}
+
+// Realtime: a clock tick outside the mission, or whose time is not its tick's, is refused and
+// counted, so a forged stop cannot end the sensor; the field's own stop does.
+TEST(SensorRole, ARealtimeSensorRefusesAForgedStopAndEndsOnTheFieldsOwn) {
+  Harness h;
+  mission::RoleOptions ro;
+  ro.realtime = true;
+  SensorRole role(h.m, h.m.Sensors()[0], h.ports, ro);
+  const double dt = h.m.ipast.dt_kf;
+  h.ports.clock.push_back({2000000000, 2000000000 * dt, true});  // far future
+  h.ports.clock.push_back({-1, -dt, true});                      // negative
+  h.ports.clock.push_back({5, 7 * dt, true});                    // time of another tick
+  h.ports.clock.push_back({5, std::nan(""), true});              // not finite
+  mission::Progress p = role.Advance();
+  EXPECT_FALSE(p.finished);
+  const RejectCounter& n = role.inbound().counter();
+  EXPECT_EQ(n.count(Reject::kFutureTick), 1u);
+  EXPECT_EQ(n.count(Reject::kNegativeTick), 1u);
+  EXPECT_EQ(n.count(Reject::kInconsistent), 1u);
+  EXPECT_EQ(n.count(Reject::kNonFinite), 1u);
+  h.ports.clock.push_back({5, 5 * dt, true});
+  p = role.Advance();
+  EXPECT_TRUE(p.finished);
+  EXPECT_TRUE(role.failure().empty());
+}
+
 TEST(SensorRole, AnInjectedKillStrikesBeforeTheReport) {
   Harness h;
   h.m.faults.push_back({"sensor", 0, 1, "kill", 0.0});
@@ -113,7 +189,13 @@ TEST(SensorRole, AnEndedWaitSaysWhatWasMissingAndWhy) {
   ports2.truth.push_back(h.Truth(0, h.m.Sensors()[0].vertex(), false));
   role2.Advance();
   role2.WaitEnded(mission::WaitEnd::kExpired, mission::Peer::kNone);
-  EXPECT_EQ(role2.failure(), "no the tick-done of tick 0 within the bound");
+  EXPECT_EQ(role2.failure(), "the tick-done of tick 0 did not come within 20 s");
+  // A signal is not a missed bound.
+  ScriptedSensor ports3;
+  SensorRole role3(h.m, h.m.Sensors()[0], ports3, {});
+  role3.Advance();
+  role3.WaitEnded(mission::WaitEnd::kShutdown, mission::Peer::kNone);
+  EXPECT_EQ(role3.failure(), "stopped by a signal while waiting for the truth sample of tick 0");
 }
 
 }  // namespace

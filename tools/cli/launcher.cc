@@ -147,7 +147,9 @@ std::vector<ProcessSpec> MissionProcesses(const HostPlan& plan, const MissionLau
     out.push_back(a);
   }
   for (int k : plan.sensors)
-    out.push_back(spec("sensor " + std::to_string(k), "ipas_sensor_agent", {"--id", std::to_string(k)}));
+    out.push_back(spec("sensor " + std::to_string(k), "ipas_sensor_agent",
+                       {"--id", std::to_string(k), "--out",
+                        l.out_dir + "/sensor_" + std::to_string(k) + ".json"}));
   return out;
 }
 

@@ -18,12 +18,22 @@ namespace ipas::cli {
 namespace {
 
 // {"actor": {...}, "field_sim": {...}} of the refused samples by reason; empty when none.
-nlohmann::json DroppedSamples(const nlohmann::json& actor, const nlohmann::json& referee) {
+// What each process refused, by reason; the sensors' from their sensor_<k>.json (a sensor
+// started elsewhere by hand writes its own).
+nlohmann::json DroppedSamples(const nlohmann::json& actor, const nlohmann::json& referee,
+                              const std::string& dir, int n_s) {
   nlohmann::json d = nlohmann::json::object();
   if (actor.contains("dropped_samples") && !actor["dropped_samples"].empty())
     d["actor"] = actor["dropped_samples"];
   if (referee.contains("dropped_samples") && !referee["dropped_samples"].empty())
     d["field_sim"] = referee["dropped_samples"];
+  for (int k = 0; k < n_s; ++k) {
+    std::ifstream f(dir + "/sensor_" + std::to_string(k) + ".json");
+    if (!f) continue;
+    const nlohmann::json s = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+    if (s.is_object() && s.contains("dropped_samples") && !s["dropped_samples"].empty())
+      d["sensor_" + std::to_string(k)] = s["dropped_samples"];
+  }
   return d;
 }
 
@@ -102,7 +112,7 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
   record::RefereeFromJson(referee, &r);
   r.faults = sc.faults.inject;
   nlohmann::json extra = referee;
-  extra["dropped"] = DroppedSamples(actor_out, referee);
+  extra["dropped"] = DroppedSamples(actor_out, referee, dir, sc.ipast.n_s);
   PrintAndRecord(sc, problem, r, dir, "dist", quiet, rec, extra);
   const double ticks_s = referee.value("ticks_wall_s", 0.0);
   std::printf("distributed mission: %zu processes, %d ticks in %.2f s wall (%.0f us per tick "
