@@ -177,7 +177,7 @@ inline msg::MissionStatus ToWire(const mission::StatusUpdate& s) {
                                                           : msg::MISSION_RUNNING);
   w.plans(s.plans);
   w.l(s.l);
-  w.actor_vertex(-1);
+  w.actor_vertex(s.actor_vertex);
   w.plan_final(s.state == mission::MissionState::kArrived);
   w.reason(s.reason);
   return w;

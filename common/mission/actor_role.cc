@@ -276,6 +276,7 @@ void ActorRole::Finish() {
                                                     : MissionState::kNotConverged;
   st.plans = static_cast<int>(core_->PlanCount());
   st.l = st.plans ? core_->PlanAt(st.plans - 1).l : 0;
+  st.actor_vertex = core_->Position();
   st.reason = how;
   ports_.PublishStatus(st);
   if (in_.counter().total() > 0) ports_.Warn("dropped samples: " + in_.counter().Summary());
@@ -329,6 +330,7 @@ std::optional<Progress> ActorRole::EndTick() {
     st.tick = k_;
     st.plans = static_cast<int>(core_->PlanCount());
     st.l = st.plans ? core_->PlanAt(st.plans - 1).l : 0;
+    st.actor_vertex = core_->Position();
     ports_.PublishStatus(st);
   }
   ++k_;

@@ -71,6 +71,7 @@ struct StatusUpdate {
   MissionState state = MissionState::kRunning;
   int plans = 0;
   int l = 0;
+  int actor_vertex = -1;  // where the actor is (-1: static IPAS)
   std::string reason;
 };
 

@@ -86,6 +86,11 @@ TEST(ActorRole, WaitsForEveryLiveSensorThenPublishesTheTick) {
   ASSERT_EQ(h.ports.done.size(), 1u);
   EXPECT_EQ(h.ports.done[0].tick, 0);
   EXPECT_EQ(p.wait.key, 1);  // now waiting for tick 1
+  // The live status says where the actor is, as the tick-done does.
+  ASSERT_EQ(h.ports.status.size(), 1u);
+  EXPECT_EQ(h.ports.status[0].tick, 0);
+  EXPECT_EQ(h.ports.status[0].actor_vertex, h.ports.done[0].actor_vertex);
+  EXPECT_EQ(h.ports.status[0].actor_vertex, h.m.problem->start);
 }
 
 TEST(ActorRole, AMissingReportWithoutAFaultsSectionEndsTheMission) {

@@ -40,6 +40,7 @@ class ScriptedActor final : public mission::ActorPorts {
   std::vector<mission::TickDone> done;
   std::vector<PlanRecord> plans;
   std::vector<SensorFault> strikes;
+  std::vector<mission::StatusUpdate> status;
   Logs log;
   mission::memory::Journal journal;
   bool journaled = false;
@@ -58,6 +59,7 @@ class ScriptedActor final : public mission::ActorPorts {
     done.push_back(d);
     return true;
   }
+  void PublishStatus(const mission::StatusUpdate& s) override { status.push_back(s); }
   mission::ConsensusPort* Consensus() override { return nullptr; }
   mission::JournalPort* Journal() override { return journaled ? &journal : nullptr; }
   bool Rejoin(int, bool) override { return true; }
