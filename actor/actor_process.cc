@@ -91,7 +91,9 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   mission::ActorRole role(m, ports, ro);
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
-  std::ofstream(o.out) << Record(m, role).dump() << '\n';
+  nlohmann::json record = Record(m, role);
+  record["mission_id"] = o.mission;
+  std::ofstream(o.out) << record.dump() << '\n';
   // Leave only once the field simulator and the sensors have our last samples.
   ports.done_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   ports.plan_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));

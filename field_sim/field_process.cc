@@ -110,6 +110,7 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& 
   out["ticks_wall_s"] = ports.ticks_wall_s;  // tick 0 to the last tick-done: the lockstep itself
   out["ticks"] = role.last_tick() + 1;
   out["time_mode"] = realtime ? "realtime" : "lockstep";
+  out["mission_id"] = o.mission;
   out["dropped_samples"] = role.inbound().ToJson();
   if (realtime) out["realtime_factor"] = o.realtime_factor;
   for (auto [v, key] : {std::pair{&ports.tick_us, "tick_wall_us"}, {&ports.period_us, "tick_period_wall_us"}}) {

@@ -10,6 +10,11 @@ namespace ipas::runtime {
 transport::ParticipantOptions Participant(const ProcessOptions& o) {
   transport::ParticipantOptions po;
   po.domain_id = o.domain;
+  po.mission = o.mission;
+  po.on_other_mission = [](const std::string& other) {
+    spdlog::warn("another mission ({}) has participants on this DDS domain; its endpoints are "
+                 "in its own partition and never match this mission's", other);
+  };
   if (!o.discovery_server.empty() && !transport::ParseDiscoveryServer(o.discovery_server, &po))
     throw std::invalid_argument("the discovery server must be ADDR:PORT (IPv4), got '" +
                                 o.discovery_server + "'");

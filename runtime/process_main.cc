@@ -29,6 +29,17 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
   ProcessOptions& o = cl->o;
   app.add_option("--scenario", scenario, "Scenario YAML (kind: ipas or ipast)")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--mission", o.mission,
+                 "Mission id: the DDS partition of this mission's samples; every process of one "
+                 "mission must be given the same (default: " +
+                     std::string(transport::kDefaultMission) + ")")
+      ->check(CLI::Validator(
+          [](const std::string& id) {
+            return transport::ValidMissionId(id)
+                       ? std::string()
+                       : "a mission id is 1 to 64 letters, digits, '_' or '-', got '" + id + "'";
+          },
+          "ID"));
   app.add_option("--out", o.out, "Output JSON");
   app.add_option("--wait", o.wait_s, "Bound on every wait for a peer (s)");
   app.add_option("--discovery-server", discovery_server,
@@ -94,8 +105,8 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
                   estimation::ModeName(sc.ipast.network.mode));
     return 2;
   }
-  spdlog::info("{} on DDS domain {} ({} discovery, {}), scenario {} (kind {}, seed {})", name,
-               o.domain, o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
+  spdlog::info("{} on DDS domain {}, mission {} ({} discovery, {}), scenario {} (kind {}, seed {})",
+               name, o.domain, o.mission, o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
                o.realtime_factor > 0.0 ? "realtime x" + std::to_string(o.realtime_factor)
                                        : std::string("lockstep"),
                sc.name, sc.kind, sc.seed);

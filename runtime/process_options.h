@@ -4,6 +4,7 @@
 #include <string>
 
 #include "config/scenario.h"
+#include "transport/mission.h"
 
 namespace ipas::runtime {
 
@@ -18,6 +19,10 @@ struct ProcessSecurity {
 
 struct ProcessOptions {
   int domain = 0;
+  // The mission's identity (docs/PROTOCOL.md, Mission identity): its DDS partition; every process
+  // of one mission must be given the same id. `ipas run` picks a fresh one per mission; processes
+  // started by hand share the default unless told otherwise.
+  std::string mission = transport::kDefaultMission;
   std::string out;        // JSON output (field: referee scores; actor: its outcome)
   int sensor_id = -1;     // sensor agent only
   double wait_s = 20.0;   // the bound on any single wait for a peer

@@ -167,6 +167,13 @@ add_test(NAME fault.rogue_publisher
 set_tests_properties(fault.rogue_publisher PROPERTIES LABELS "integration;fault" TIMEOUT 120
                      RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=132)
 
+# Two missions on one DDS domain at once (docs/PROTOCOL.md, Mission identity): each keeps its solo
+# record, and a log names the other mission.
+add_test(NAME cli.two_missions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/missions_test.sh $<TARGET_FILE:ipas> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.two_missions PROPERTIES LABELS integration TIMEOUT 120
+                     RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=137)
+
 # The roles' schedules through scripted ports (no DDS).
 ipas_add_test(mission/actor_role_test.cpp)
 ipas_add_test(mission/sensor_role_test.cpp)

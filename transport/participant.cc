@@ -10,7 +10,10 @@
 #include <arpa/inet.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -80,6 +83,36 @@ SecurityFiles SecurityFilesFor(const std::string& dir, const std::string& role) 
 }
 
 namespace detail {
+
+// Reports each other mission announced by a discovered participant, once.
+class MissionListener : public dds::DomainParticipantListener {
+ public:
+  MissionListener(std::string own, std::function<void(const std::string&)> report)
+      : own_(std::move(own)), report_(std::move(report)) {}
+
+  void on_participant_discovery(dds::DomainParticipant* /*participant*/,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)
+      return;
+    const auto& data = info.info.m_userData.data_vec();
+    const std::string text(data.begin(), data.end());
+    const std::string prefix = kMissionUserDataPrefix;
+    if (text.compare(0, prefix.size(), prefix) != 0) return;  // not an ipas mission participant
+    const std::string id = text.substr(prefix.size());
+    if (id == own_ || !ValidMissionId(id)) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!seen_.insert(id).second) return;
+    }
+    report_(id);
+  }
+
+ private:
+  const std::string own_;
+  const std::function<void(const std::string&)> report_;
+  std::mutex mutex_;
+  std::set<std::string> seen_;
+};
 
 namespace {
 
@@ -153,32 +186,45 @@ void MakeDiscoveryClient(const ParticipantOptions& options, dds::DomainParticipa
 }  // namespace
 
 ParticipantCore::ParticipantCore(const ParticipantOptions& options)
-    : domain_id_(options.domain_id) {
+    : domain_id_(options.domain_id), mission_(options.mission) {
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
     throw std::invalid_argument("transport: domain id must be in [0, " +
                                 std::to_string(kMaxDomainId) + "], got " +
                                 std::to_string(options.domain_id));
   }
+  if (!ValidMissionId(options.mission) && options.mission != kAnyMission) {
+    throw std::invalid_argument("transport: a mission id is 1 to 64 letters, digits, '_' or '-', "
+                                "got '" + options.mission + "'");
+  }
   const std::string file =
       options.profiles_file.empty() ? DefaultProfilesFile() : options.profiles_file;
   LoadProfiles(file);
+  if (options.on_other_mission)
+    listener_ = std::make_unique<MissionListener>(options.mission, options.on_other_mission);
+  CreateParticipant(options, file);
+  CreatePublisherSubscriber();
+}
 
+void ParticipantCore::CreateParticipant(const ParticipantOptions& options, const std::string& file) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipantQos probe;
-  if (factory->get_participant_qos_from_profile(options.profile, probe) !=
-      ReturnCode_t::RETCODE_OK) {
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("transport: no participant profile '" + options.profile + "' in '" +
                              file + "'");
   }
-  if (options.security.enabled()) AddSecurity(options.security, &probe);
-  if (options.participant_id >= 0) probe.wire_protocol().participant_id = options.participant_id;
-  if (options.discovery == Discovery::kServer || options.security.enabled() ||
-      options.participant_id >= 0) {
-    if (options.discovery == Discovery::kServer) MakeDiscoveryClient(options, &probe);
-    participant_ = factory->create_participant(options.domain_id, probe);
-  } else {
-    participant_ = factory->create_participant_with_profile(options.domain_id, options.profile);
+  if (options.security.enabled()) AddSecurity(options.security, &qos);
+  if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
+  if (options.discovery == Discovery::kServer) MakeDiscoveryClient(options, &qos);
+  // The mission announced to every participant on the domain (read back by MissionListener).
+  if (options.mission != kAnyMission) {
+    const std::string text = kMissionUserDataPrefix + options.mission;
+    qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(text.begin(), text.end()));
   }
+  // Only participant discovery reaches the listener; every endpoint status stays with the
+  // endpoint's own listener.
+  participant_ = factory->create_participant(
+      options.domain_id, qos, listener_.get(),
+      listener_ ? dds::StatusMask::none() : dds::StatusMask::all());
   if (participant_ == nullptr) {
     throw std::runtime_error(
         "transport: cannot create a DDS participant on domain " +
@@ -198,13 +244,24 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
                    "permissions' subject the certificate's?)"
              : std::string()));
   }
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+}
+
+// One publisher and one subscriber, both in the mission's partition: a writer or reader of this
+// participant matches only endpoints of the same mission (a partition expression, kAnyMission's
+// "ipas_*", matches every mission's).
+void ParticipantCore::CreatePublisherSubscriber() {
+  const std::string partition = MissionPartition(mission_);
+  dds::PublisherQos pub_qos = participant_->get_default_publisher_qos();
+  pub_qos.partition().push_back(partition.c_str());
+  dds::SubscriberQos sub_qos = participant_->get_default_subscriber_qos();
+  sub_qos.partition().push_back(partition.c_str());
+  publisher_ = participant_->create_publisher(pub_qos);
+  subscriber_ = participant_->create_subscriber(sub_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
-    factory->delete_participant(participant_);
-    throw std::runtime_error("transport: cannot create a publisher/subscriber on domain " +
-                             std::to_string(options.domain_id));
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    throw std::runtime_error("transport: cannot create a publisher/subscriber in partition '" +
+                             partition + "' on domain " + std::to_string(domain_id_));
   }
 }
 

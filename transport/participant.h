@@ -2,6 +2,7 @@
 // and the topics its Writers/Readers share. Depends on Fast DDS only, never on ipas::core.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "transport/mission.h"
 #include "transport/types.h"
 
 namespace ipas::transport {
@@ -69,6 +71,13 @@ struct ParticipantOptions {
   // Fast DDS would otherwise reopen the dead process's shared-memory port, to which the live
   // participants still hold the old segment (measured: 1 restart in 3 never heard again).
   int participant_id = -1;
+  // The mission (transport/mission.h): every publisher and subscriber is in the partition
+  // MissionPartition(mission), so only endpoints of the same mission match; the participant
+  // announces the id in its user data. kAnyMission: in every mission's partition, announcing none.
+  std::string mission = kDefaultMission;
+  // Called once for each other mission id announced by a participant this one discovers on its
+  // domain (on a Fast DDS thread; keep it short).
+  std::function<void(const std::string&)> on_other_mission;
 };
 
 // The GUID prefix of `fast-discovery-server -i 0` (Fast DDS's DEFAULT_ROS2_SERVER_GUIDPREFIX).
@@ -80,6 +89,8 @@ bool ParseDiscoveryServer(const std::string& addr_port, ParticipantOptions* opti
 
 namespace detail {
 
+class MissionListener;
+
 // The DDS entities behind a Participant. Writers and Readers hold it by shared_ptr, so the DDS
 // participant is deleted only after the last endpoint made from it.
 class ParticipantCore {
@@ -90,6 +101,7 @@ class ParticipantCore {
   ParticipantCore& operator=(const ParticipantCore&) = delete;
 
   int domain_id() const { return domain_id_; }
+  const std::string& mission() const { return mission_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
@@ -105,7 +117,12 @@ class ParticipantCore {
   eprosima::fastdds::dds::Topic* TopicFor(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type);
 
+  void CreateParticipant(const ParticipantOptions& options, const std::string& file);
+  void CreatePublisherSubscriber();
+
   int domain_id_;
+  std::string mission_;
+  std::unique_ptr<MissionListener> listener_;  // outlives participant_ (deleted in ~ParticipantCore)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -119,9 +136,9 @@ class ParticipantCore {
 // deleted (and its /dev/shm files removed) when the Participant and all of them are gone.
 class Participant {
  public:
-  // Throws std::invalid_argument for a domain id out of range or a bad server address and
-  // std::runtime_error when the profiles file or the profile cannot be used; the message names
-  // the values; with security, std::runtime_error names the credential file that is missing or
+  // Throws std::invalid_argument for a domain id out of range, a bad mission id or a bad server
+  // address and std::runtime_error when the profiles file or the profile cannot be used; the
+  // message names the values; with security, std::runtime_error names the credential file that is missing or
   // unreadable, or (when Fast DDS refuses the credentials) every file handed to it.
   explicit Participant(const ParticipantOptions& options);
 

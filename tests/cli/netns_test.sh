@@ -188,8 +188,9 @@ cp "$src/configs/ipast_illustrative.yaml" "$scen"
 # --- one `ipas launch --host` per namespace ---------------------------------------------------
 t0=$(date +%s.%N)
 for h in c b a; do   # the record host last: the others wait for it
+  # Every host is given the same mission id (docs/PROTOCOL.md, Mission identity).
   ip netns exec "$p$h" "$ipas" launch --host "$h" "$scen" --out "$tmp/host_$h" --no-plot --quiet \
-    --timeout "$bound" > "$tmp/launch_$h.log" 2>&1 &
+    --mission "deploy_$variant" --timeout "$bound" > "$tmp/launch_$h.log" 2>&1 &
   launch_pids+=($!)
 done
 declare -A rc
@@ -216,6 +217,7 @@ printf 'three hosts (%s discovery): mission in %.2f s wall\n' "$variant" "$(echo
 "$py" "$src/tests/cli/record_compare.py" "$tmp/host_a" "$tmp/inproc" --ignore engine ||
   fail "the three-host record differs from the in-process one"
 grep -q '"engine": "dist"' "$tmp/host_a/summary.json" || fail "not a distributed record"
+grep -q "\"mission_id\": \"deploy_$variant\"" "$tmp/host_a/summary.json" || fail "the record lacks the mission id deploy_$variant"
 cmp -s "$tmp/host_a/timeline.csv" "$tmp/inproc/timeline.csv" || fail "timelines differ"
 for h in b c; do
   grep -q "all done" "$tmp/launch_$h.log" || { cat "$tmp/launch_$h.log"; fail "host $h did not report its processes done"; }

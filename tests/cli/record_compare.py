@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Compares two run records field by field, ignoring keys that contain 'wall' or 'host'
+"""Compares two run records field by field, ignoring keys that contain 'wall' or 'host', the
+mission id 'mission_id' (a fresh one per distributed mission; docs/PROTOCOL.md, Mission identity)
 (and any key named after --ignore, e.g. --ignore engine; and events of a kind named after
 --skip-event, e.g. --skip-event actor_restart). Exit 0 when equal, 1 with the first difference
 otherwise."""
@@ -7,7 +8,7 @@ import json
 import sys
 
 
-IGNORE = set()
+IGNORE = {"mission_id"}
 SKIP_EVENTS = set()
 
 

@@ -19,7 +19,7 @@
 // live tick is the round number.
 //
 // Writers use the processes' own profiles (ipas_stream_writer), so they match the mission's
-// readers. The enum kinds put values outside the IDL enum into the sample: generated code
+// readers; they are in every mission's partition (--mission, default any: "ipas_*"). The enum kinds put values outside the IDL enum into the sample: generated code
 // stores enums as 32-bit values and serialises them as such (in a UBSan build the load may be
 // reported; the tool is built with -fno-sanitize=enum when the compiler knows the flag).
 //
@@ -449,9 +449,11 @@ int main(int argc, char** argv) {
   Ctx ctx;
   double duration = 5.0, wait_match = 0.0;
   int period_ms = 50;
-  std::string kinds_opt = "all", json_path, discovery_server;
+  std::string kinds_opt = "all", json_path, discovery_server, mission = tr::kAnyMission;
   bool list = false;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, tr::kMaxDomainId));
+  app.add_option("--mission", mission, "The mission to attack (its id; default: every mission "
+                                       "on the domain)");
   app.add_option("--n-s", ctx.n_s, "The mission's sensors N_S")->check(CLI::Range(1, 100000));
   app.add_option("--n-g", ctx.n_g, "The mission's grid vertices N_G (a square: n_r^2)")
       ->check(CLI::Range(1, 100000000));
@@ -522,6 +524,7 @@ int main(int argc, char** argv) {
   try {
     tr::ParticipantOptions po;
     po.domain_id = domain;
+    po.mission = mission;
     if (!discovery_server.empty() && !tr::ParseDiscoveryServer(discovery_server, &po)) {
       std::fprintf(stderr, "ipas_rogue_publisher: --discovery-server must be ADDR:PORT, got '%s'\n",
                    discovery_server.c_str());

@@ -6,6 +6,7 @@
 //   {"mode": "write", "role": "...", "created": true, "error": "", "matched_max": 0,
 //    "written": 123, "received": 0}
 // "created" false and "error": the participant or the endpoint was refused (access control).
+// It joins every mission's partition ("ipas_*"), so only DDS-Security keeps it out.
 // Exit 0 when it ran (whatever it saw), 2 on bad usage.
 #include <CLI/CLI.hpp>
 
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   try {
     tr::ParticipantOptions po;
     po.domain_id = domain;
+    po.mission = tr::kAnyMission;
     if (!security.empty()) po.security = tr::SecurityFilesFor(security, role);
     tr::Participant part(po);
     const auto t0 = std::chrono::steady_clock::now();

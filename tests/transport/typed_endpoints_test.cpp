@@ -1,12 +1,14 @@
 // Writer<T>/Reader<T> over Fast DDS within one process: every IDL type arrives field by field as
 // sent; a full queue counts its drops; TRANSIENT_LOCAL state reaches a late joiner; a KEEP_ALL
-// burst beyond Fast DDS's default 400-sample limit arrives complete and in order.
+// burst beyond Fast DDS's default 400-sample limit arrives complete and in order; endpoints of
+// two missions on one domain never match, and each participant names the other mission once.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <climits>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -280,6 +282,61 @@ TEST(TransportEndpoints, WriterLivelinessIsSeenByTheReader) {
   }
   EXPECT_EQ(reader.matched(), 0);
   EXPECT_EQ(reader.alive_writers(), 0);
+}
+
+TEST(TransportEndpoints, MissionsOnOneDomainNeverMatchAndNameEachOther) {
+  const std::string pid = std::to_string(getpid());
+  const std::string mine = "test_a_" + pid, other = "test_b_" + pid;
+  std::mutex mutex;
+  std::vector<std::string> seen;
+  tr::ParticipantOptions oa = TestParticipant();
+  oa.mission = mine;
+  oa.on_other_mission = [&](const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.push_back(id);
+  };
+  tr::ParticipantOptions ob = TestParticipant(), oc = TestParticipant(), oany = TestParticipant();
+  ob.mission = other;
+  oc.mission = mine;
+  oany.mission = tr::kAnyMission;
+  tr::Participant a(oa), b(ob), c(oc), any(oany);
+  tr::Writer<msg::ClockTick> writer(a, TopicFor("missions"), tr::kDurableWriterProfile);
+  tr::Reader<msg::ClockTick> stranger(b, TopicFor("missions"), tr::kDurableReaderProfile);
+  tr::Reader<msg::ClockTick> peer(c, TopicFor("missions"), tr::kDurableReaderProfile);
+  tr::Reader<msg::ClockTick> watcher(any, TopicFor("missions"), tr::kDurableReaderProfile);
+  // The same mission's reader and the any-mission reader match; the other mission's never does.
+  ASSERT_TRUE(writer.WaitForMatched(2, kMatchTimeout));
+  ASSERT_TRUE(peer.WaitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(watcher.WaitForMatched(1, kMatchTimeout));
+  msg::ClockTick s;
+  s.tick(7);
+  ASSERT_TRUE(writer.Write(s));
+  ASSERT_TRUE(peer.Take(kSampleTimeout).has_value());
+  ASSERT_TRUE(watcher.Take(kSampleTimeout).has_value());
+  std::this_thread::sleep_for(milliseconds(500));
+  EXPECT_EQ(writer.matched(), 2);
+  EXPECT_EQ(stranger.matched(), 0);
+  EXPECT_FALSE(stranger.Take(milliseconds(0)).has_value());
+  // a names b's mission, once, and neither its own (c's) nor the any-mission participant's.
+  const auto deadline = std::chrono::steady_clock::now() + kSampleTimeout;
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!seen.empty() || std::chrono::steady_clock::now() > deadline) break;
+    }
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(seen, std::vector<std::string>{other});
+}
+
+TEST(TransportEndpoints, BadMissionIdIsRefused) {
+  for (const std::string& bad : {std::string(), std::string("a b"), std::string("ipas_*"),
+                                 std::string("x?"), std::string(65, 'a')}) {
+    tr::ParticipantOptions o = TestParticipant();
+    o.mission = bad;
+    EXPECT_THROW(tr::Participant p(o), std::invalid_argument) << "'" << bad << "'";
+  }
 }
 
 }  // namespace

@@ -20,12 +20,11 @@
 #include <thread>
 
 #include "config/yaml_reader.h"
+#include "mission_id.h"
 #include "mission_watch.h"
+#include "security_setup.h"
+#include "transport/mission.h"
 #include "transport/shutdown.h"
-
-#ifndef IPAS_SOURCE_DIR
-#define IPAS_SOURCE_DIR "."
-#endif
 
 #ifndef IPAS_BIN_DIR
 #define IPAS_BIN_DIR "."
@@ -94,6 +93,10 @@ HostPlan HostProcesses(const config::Scenario& sc, const std::string& host) {
 std::vector<ProcessSpec> MissionProcesses(const HostPlan& plan, const MissionLaunch& l) {
   const std::string bin = BinDir(), dom = std::to_string(l.domain);
   std::vector<std::string> common = {"--scenario", l.scenario_file, "--domain", dom};
+  if (!l.mission.empty()) {
+    common.push_back("--mission");
+    common.push_back(l.mission);
+  }
   if (l.wait_s > 0.0) {
     std::ostringstream w;
     w << l.wait_s;
@@ -362,40 +365,6 @@ std::string LaunchResult::Failures() const {
   return s;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Security
-
-void EnsureSecurityCredentials(const config::Scenario& sc) {
-  if (!sc.security.enabled) return;
-  const std::string& dir = sc.security.dir;
-  namespace fs = std::filesystem;
-  auto have = [&](const std::string& role) {
-    for (const char* f : {"cert.pem", "key.pem", "permissions.p7s"})
-      if (!fs::exists(dir + "/" + role + "/" + f)) return false;
-    return true;
-  };
-  bool complete = fs::exists(dir + "/ca_cert.pem") && fs::exists(dir + "/governance.p7s") &&
-                  have("field_sim") && have("actor") && have("monitor");
-  for (int k = 0; complete && k < sc.ipas.n_s; ++k) complete = have("sensor_" + std::to_string(k));
-  if (complete) return;
-  const char* env = std::getenv("IPAS_MAKE_SECURITY");
-  const std::string script = env != nullptr && env[0] != '\0'
-                                 ? env
-                                 : std::string(IPAS_SOURCE_DIR) + "/tools/make_security";
-  std::printf("security: making the DDS-Security credentials in %s (%s)\n", dir.c_str(),
-              script.c_str());
-  std::fflush(stdout);
-  ProcessSpec s;
-  s.name = "make_security";
-  s.argv = {script, dir, "--sensors", std::to_string(sc.ipas.n_s)};
-  ProcessGroup g;
-  if (!g.Start(s)) throw std::runtime_error("security: cannot run " + script);
-  const std::vector<int> rc = g.WaitAll(std::chrono::seconds(120));
-  if (rc.empty() || rc[0] != 0)
-    throw std::runtime_error("security: " + script + " " + dir + " failed (exit " +
-                             std::to_string(rc.empty() ? -1 : rc[0]) + ")");
-}
-
 LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& plan,
                                  MissionLaunch launch, std::chrono::duration<double> bound) {
   EnsureSecurityCredentials(sc);
@@ -417,7 +386,7 @@ LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& pla
   }
   {
     const bool ipast = sc.kind == "ipast";
-    MissionWatch watch(launch.domain, launch.discovery_server,
+    MissionWatch watch(launch.domain, launch.mission, launch.discovery_server,
                        ipast ? ToTicks(sc.ipast).final_tick : sc.ipas.max_iterations - 1,
                        ipast ? sc.ipast.dt_kf : 0.0,
                        launch.progress && plan.actor && !sc.security.enabled);
@@ -434,6 +403,7 @@ LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& pla
 int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const std::string& dir,
                         const DistOptions& options) {
   const int domain = options.domain < 0 ? 0 : options.domain;
+  const std::string mission = options.mission.empty() ? transport::kDefaultMission : options.mission;
   // Only the resolved scenario the processes read: the record is the other host's.
   std::filesystem::create_directories(dir);
   {
@@ -441,8 +411,8 @@ int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const 
     f << config::ScenarioToYaml(sc);
     if (!f) throw std::runtime_error("cannot write " + dir + "/scenario.yaml");
   }
-  std::printf("ipas launch --host %s %s: %s on DDS domain %d (%s discovery)\n", plan.host.c_str(),
-              sc.name.c_str(), plan.Describe().c_str(), domain,
+  std::printf("ipas launch --host %s %s: %s on DDS domain %d, mission %s (%s discovery)\n",
+              plan.host.c_str(), sc.name.c_str(), plan.Describe().c_str(), domain, mission.c_str(),
               sc.deployment.discovery == "server" ? "Discovery Server" : "multicast");
   if (plan.field_sim != plan.actor)
     std::printf("note: the run record needs field_sim and actor on one host; this host keeps "
@@ -452,6 +422,7 @@ int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const 
   l.scenario_file = dir + "/scenario.yaml";
   l.out_dir = dir;
   l.domain = domain;
+  l.mission = mission;
   l.wait_s = options.wait_s;
   l.realtime_factor = options.realtime_factor;
   l.start_delay_s = options.start_delay_s;
@@ -479,6 +450,7 @@ RecordHost PrepareRecordHost(const config::Scenario& sc, const DistOptions& opti
   if (domain < 0 && sc.deployment.domain >= 0) domain = sc.deployment.domain;
   if (domain < 0) domain = 1 + static_cast<int>(getpid() % 100);
   rh.domain = domain;
+  rh.mission = options.mission.empty() ? NewMissionId() : options.mission;
   return rh;
 }
 
@@ -496,6 +468,7 @@ LaunchResult RunRecordHost(const config::Scenario& sc, const RecordHost& rh, con
   launch.scenario_file = dir + "/scenario.yaml";
   launch.out_dir = dir;
   launch.domain = rh.domain;
+  launch.mission = rh.mission;
   launch.wait_s = o.wait_s;
   launch.realtime_factor = o.realtime_factor;
   launch.start_delay_s = o.start_delay_s;

@@ -41,6 +41,7 @@ struct MissionLaunch {
   std::string scenario_file;     // the resolved scenario (the same text on every host)
   std::string out_dir;           // field_sim writes referee.json, the actor actor.json here
   int domain = 0;
+  std::string mission;           // the mission id (--mission of every process); empty: the default
   std::string discovery_server;  // ADDR:PORT of the Discovery Server; empty: multicast
   double wait_s = 0.0;           // > 0: --wait for every process (bound on a wait for a peer)
   double realtime_factor = 0.0;  // > 0: --realtime for every process; 0: lockstep
@@ -133,12 +134,6 @@ struct LaunchResult {
   std::string Failures() const;
 };
 
-// DDS-Security (scenario security.enabled): makes sure security.dir holds the credentials of
-// every role (field_sim, actor, sensor_0 .. sensor_{N_S-1}, monitor), running tools/make_security
-// DIR --sensors N_S (or $IPAS_MAKE_SECURITY) for the ones it lacks. No-op when security is off.
-// Throws std::runtime_error when the script fails.
-void EnsureSecurityCredentials(const config::Scenario& sc);
-
 // Starts the discovery server (if this machine runs it) and plan's mission processes, waits for
 // the mission processes (bounded by `bound`), then stops the server. Kind-agnostic.
 LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& plan,
@@ -150,6 +145,9 @@ struct DistOptions {
   int domain = -1;               // < 0: deployment.domain when given, else derived from the pid
                                  // in [1, 100] (tests use 110 and above)
   std::string host;              // empty: every process here (ipas run)
+  // The mission id (docs/PROTOCOL.md, Mission identity). Empty: PrepareRecordHost picks a fresh
+  // one (NewMissionId), LaunchHostProcesses the default (transport::kDefaultMission).
+  std::string mission;
   double timeout_s = 300.0;      // bound on the whole mission; stragglers are killed
   double wait_s = 0.0;           // > 0: each process's --wait
   double realtime_factor = 0.0;  // > 0: realtime mode (IPAST); 0: lockstep
@@ -159,6 +157,7 @@ struct DistOptions {
 struct RecordHost {
   HostPlan plan;
   int domain = 0;
+  std::string mission;
   DistOptions options;
 };
 // Throws std::logic_error when the host lacks the field simulator or the actor.

@@ -20,6 +20,7 @@
 #include "run_static.h"
 #include "study_ipast.h"
 #include "study_static.h"
+#include "transport/mission.h"
 
 #ifndef IPAS_SOURCE_DIR
 #define IPAS_SOURCE_DIR "."
@@ -31,6 +32,17 @@ constexpr int kExitOk = 0;
 constexpr int kExitNotConverged = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 3;
+
+// --mission ID (docs/PROTOCOL.md, Mission identity).
+CLI::Validator MissionId() {
+  return CLI::Validator(
+      [](const std::string& id) {
+        return ipas::transport::ValidMissionId(id)
+                   ? std::string()
+                   : "a mission id is 1 to 64 letters, digits, '_' or '-', got '" + id + "'";
+      },
+      "ID");
+}
 
 std::string UniqueDir(const std::string& base) {
   std::string d = base;
@@ -121,6 +133,12 @@ int main(int argc, char** argv) {
                   "DDS domain id for --engine dist (default: the scenario's deployment.domain, "
                   "else 1 + pid mod 100)")
       ->check(CLI::Range(0, 232));
+  std::string mission;
+  run->add_option("--mission", mission,
+                  "Mission id for --engine dist: the DDS partition of the mission's samples, so "
+                  "missions sharing a domain never mix (default: a fresh random id, printed and "
+                  "recorded as summary.json mission_id)")
+      ->check(MissionId());
   double realtime = 0.0;
   run->add_option("--realtime", realtime,
                   "Realtime mode with this factor, simulated s per wall s (--engine dist; IPAST "
@@ -150,6 +168,12 @@ int main(int argc, char** argv) {
                                           "-<host> on hosts that do not assemble the record)");
   launch->add_option("--domain", launch_domain, "DDS domain id (default deployment.domain, else 0)")
       ->check(CLI::Range(0, 232));
+  std::string launch_mission = ipas::transport::kDefaultMission;
+  launch->add_option("--mission", launch_mission,
+                     "Mission id, the same on every host: the DDS partition of the mission's "
+                     "samples (default: " + std::string(ipas::transport::kDefaultMission) +
+                         "; give each mission sharing a domain its own)")
+      ->check(MissionId());
   launch->add_option("--timeout", launch_timeout, "Bound on the whole mission (s, default 300); "
                                                   "stragglers are killed")
       ->check(CLI::PositiveNumber);
@@ -213,6 +237,11 @@ int main(int argc, char** argv) {
                  "tick (exit 0 there). A lockstep mission can be over before a monitor discovers "
                  "it: start it with run --start-delay");
   mon->add_option("--domain", mon_domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
+  std::string mon_mission = ipas::transport::kAnyMission;
+  mon->add_option("--mission", mon_mission,
+                  "Watch only this mission (the id `ipas run` prints; default: every mission on "
+                  "the domain)")
+      ->check(MissionId());
   mon->add_option("--idle", mon_idle,
                   "Give up (exit 1) after this many seconds without traffic (default 30)");
   mon->add_option("--every", mon_every,
@@ -250,10 +279,12 @@ int main(int argc, char** argv) {
 
   try {
     if (const int rc = ipas::cli::RunPlanningCommands(); rc >= 0) return rc;
-    if (*mon) return ipas::cli::RunMonitor(mon_domain, mon_idle, mon_every, mon_security);
+    if (*mon) return ipas::cli::RunMonitor(mon_domain, mon_mission, mon_idle, mon_every,
+                                           mon_security);
     if (*run) {
       ipas::cli::DistOptions dist;
       dist.domain = domain;
+      dist.mission = mission;
       dist.quiet = quiet;
       dist.realtime_factor = realtime;
       dist.start_delay_s = start_delay;
@@ -266,6 +297,7 @@ int main(int argc, char** argv) {
       dist.domain = launch_domain >= 0 ? launch_domain
                                        : (sc.deployment.domain >= 0 ? sc.deployment.domain : 0);
       dist.host = launch_host;
+      dist.mission = launch_mission;
       dist.timeout_s = launch_timeout;
       dist.wait_s = launch_wait;
       dist.realtime_factor = launch_realtime;

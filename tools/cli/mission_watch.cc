@@ -13,10 +13,12 @@ namespace ipas::cli {
 
 namespace tr = ipas::transport;
 
-MissionWatch::MissionWatch(int domain, const std::string& discovery_server, int final_tick,
-                           double dt_s, bool enabled) {
+MissionWatch::MissionWatch(int domain, const std::string& mission,
+                           const std::string& discovery_server, int final_tick, double dt_s,
+                           bool enabled) {
   if (!enabled) return;
-  thread_ = std::thread(&MissionWatch::Run, this, domain, discovery_server, final_tick, dt_s);
+  thread_ = std::thread(&MissionWatch::Run, this, domain, mission, discovery_server, final_tick,
+                        dt_s);
 }
 
 MissionWatch::~MissionWatch() {
@@ -25,10 +27,12 @@ MissionWatch::~MissionWatch() {
   if (drew_) std::fprintf(stderr, "\n");
 }
 
-void MissionWatch::Run(int domain, std::string discovery_server, int final_tick, double dt_s) {
+void MissionWatch::Run(int domain, std::string mission, std::string discovery_server,
+                       int final_tick, double dt_s) {
   try {
     tr::ParticipantOptions po;
     po.domain_id = domain;
+    if (!mission.empty()) po.mission = mission;
     if (!discovery_server.empty() && !tr::ParseDiscoveryServer(discovery_server, &po)) return;
     tr::Participant part(po);
     tr::Reader<msg::MissionStatus> status_r(part, tr::kMissionStatusTopic, tr::kStateReaderProfile);

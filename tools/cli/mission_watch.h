@@ -12,16 +12,18 @@ namespace ipas::cli {
 
 class MissionWatch {
  public:
-  // final_tick: the last tick the mission may reach (the bar's 100%); dt_s: simulated seconds
-  // per tick (0 for static IPAS: iterations). Does nothing when !enabled.
-  MissionWatch(int domain, const std::string& discovery_server, int final_tick, double dt_s,
-               bool enabled);
+  // mission: the mission's id (its partition; empty: the default); final_tick: the last tick the
+  // mission may reach (the bar's 100%); dt_s: simulated seconds per tick (0 for static IPAS:
+  // iterations). Does nothing when !enabled.
+  MissionWatch(int domain, const std::string& mission, const std::string& discovery_server,
+               int final_tick, double dt_s, bool enabled);
   ~MissionWatch();
   MissionWatch(const MissionWatch&) = delete;
   MissionWatch& operator=(const MissionWatch&) = delete;
 
  private:
-  void Run(int domain, std::string discovery_server, int final_tick, double dt_s);
+  void Run(int domain, std::string mission, std::string discovery_server, int final_tick,
+           double dt_s);
   std::atomic<bool> stop_{false};
   std::atomic<bool> drew_{false};
   std::thread thread_;

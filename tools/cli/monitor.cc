@@ -10,18 +10,25 @@
 
 namespace ipas::cli {
 
-int RunMonitor(int domain, double idle_s, int every, const std::string& security_dir) {
+int RunMonitor(int domain, const std::string& mission, double idle_s, int every,
+               const std::string& security_dir) {
   namespace tr = ipas::transport;
   using Clock = std::chrono::steady_clock;
   tr::InstallShutdownHandlers();
   tr::ParticipantOptions po;
   po.domain_id = domain;
+  po.mission = mission;
+  po.on_other_mission = [](const std::string& other) {
+    std::printf("mission %s has participants on the domain\n", other.c_str());
+    std::fflush(stdout);
+  };
   if (!security_dir.empty()) po.security = tr::SecurityFilesFor(security_dir, "monitor");
   tr::Participant part(po);
   tr::Reader<msg::ActorTickDone> done_r(part, tr::kActorTickDoneTopic, tr::kStreamReaderProfile);
   tr::Reader<msg::Plan> plan_r(part, tr::kPlanTopic, tr::kStreamReaderProfile);
   tr::Reader<msg::ClockTick> clock_r(part, tr::kClockTickTopic, tr::kStreamReaderProfile);
-  std::printf("ipas monitor: domain %d (read-only), waiting for a mission...\n", domain);
+  std::printf("ipas monitor: domain %d, %s (read-only), waiting for a mission...\n", domain,
+              mission == tr::kAnyMission ? "every mission" : ("mission " + mission).c_str());
   std::fflush(stdout);
   auto last = Clock::now();
   long commands = 0;

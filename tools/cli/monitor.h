@@ -7,9 +7,11 @@
 namespace ipas::cli {
 
 // Prints a line per plan and a progress line every `every` ticks until the stop tick, or until
-// `idle_s` seconds pass without a sample. Returns 0 after a stop tick, 1 on idle timeout.
+// `idle_s` seconds pass without a sample, of the mission `mission` (transport::kAnyMission: of
+// every mission on the domain; a line names each mission seen there). Returns 0 after a stop tick, 1 on idle timeout.
 // security_dir not empty: DDS-Security with the monitor role's credentials from that directory
 // (tools/make_security), which may only subscribe.
-int RunMonitor(int domain, double idle_s, int every, const std::string& security_dir = "");
+int RunMonitor(int domain, const std::string& mission, double idle_s, int every,
+               const std::string& security_dir = "");
 
 }  // namespace ipas::cli

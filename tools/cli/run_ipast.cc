@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "launcher.h"
+#include "mission_id.h"
 #include "record/ipast_json.h"
 #include "record/run_record.h"
 
@@ -36,6 +37,9 @@ void PrintAndRecord(const config::Scenario& sc, const StaticProblem& problem,
   record::WriteIpastTimeline(dir + "/timeline.csv", r, o.dt_kf);
   nlohmann::json summary = record::IpastSummary(sc, problem, r);
   summary["engine"] = engine;
+  // The distributed mission's identity (docs/PROTOCOL.md, Mission identity); in-process runs have
+  // none.
+  if (time.is_object() && time.contains("mission_id")) summary["mission_id"] = time["mission_id"];
   // Samples the processes refused (docs/PROTOCOL.md, Sample validation), only when there were any (so records compare).
   if (time.is_object() && time.contains("dropped") && !time["dropped"].empty())
     summary["dropped_samples"] = time["dropped"];
@@ -88,10 +92,11 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
   record::RunRecord rec(dir);
   rec.WriteScenario(config::ScenarioToYaml(sc));
   std::printf("ipas run %s (IPAST): N_G=%d N_P=%d N_S=%d lambda_1=%g planner=%s t_f=%g seed=%llu "
-              "(engine dist: %d sensor processes, field simulator and actor on DDS domain %d)\n",
+              "(engine dist: %d sensor processes, field simulator and actor on DDS domain %d, "
+              "mission %s)\n",
               sc.name.c_str(), problem.grid.size(), problem.basis.size(), o.n_s, o.lambda_1,
               o.waiting ? "wait" : "nowait", o.t_final, static_cast<unsigned long long>(sc.seed),
-              o.n_s, rh.domain);
+              o.n_s, rh.domain, rh.mission.c_str());
   const LaunchResult lr = RunRecordHost(sc, rh, dir);
   if (!lr.MissionOk()) return 3;
   const double wall_s = lr.wall_s;
@@ -99,9 +104,11 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
   const nlohmann::json actor_out = nlohmann::json::parse(std::ifstream(dir + "/actor.json"));
   record::ActorOutcomeFromJson(actor_out, &r);
   const nlohmann::json referee = nlohmann::json::parse(std::ifstream(dir + "/referee.json"));
+  if (!OutputsOfMission(rh.mission, actor_out, referee, dir)) return 3;
   record::RefereeFromJson(referee, &r);
   r.faults = sc.faults.inject;
   nlohmann::json extra = referee;
+  extra["mission_id"] = rh.mission;
   extra["dropped"] = DroppedSamples(actor_out, referee);
   PrintAndRecord(sc, problem, r, dir, "dist", quiet, rec, extra);
   const double ticks_s = referee.value("ticks_wall_s", 0.0);

@@ -8,6 +8,7 @@
 
 #include "ipas/mission.h"
 #include "launcher.h"
+#include "mission_id.h"
 #include "record/ipast_json.h"
 #include "record/run_record.h"
 
@@ -23,9 +24,10 @@ void PrintHeader(const config::Scenario& sc, const StaticProblem& problem, const
 }
 
 // The record and the console lines of a finished mission, the same for every engine.
+// mission: the distributed mission's id (docs/PROTOCOL.md, Mission identity); empty in process.
 int RecordAndPrint(const config::Scenario& sc, const StaticProblem& problem,
                    const StaticMissionResult& result, record::RunRecord& rec, const char* engine,
-                   const std::string& dir, bool quiet) {
+                   const std::string& dir, bool quiet, const std::string& mission = "") {
   const Eigen::VectorXd theta = config::TruthTheta(sc);
   rec.Event({{"event", "mission_start"}, {"scenario", sc.name}, {"seed", sc.seed}});
   for (std::size_t i = 0; i < result.ipas.iterations.size(); ++i) {
@@ -42,6 +44,7 @@ int RecordAndPrint(const config::Scenario& sc, const StaticProblem& problem,
   }
   nlohmann::json summary = record::StaticSummary(sc, problem, theta, result);
   summary["engine"] = engine;
+  if (!mission.empty()) summary["mission_id"] = mission;
   rec.WriteSummary(summary);
   rec.Event({{"event", "mission_end"},
              {"converged", result.ipas.converged},
@@ -84,20 +87,22 @@ int RunStaticDistributed(const config::Scenario& sc, const std::string& dir,
   record::RunRecord rec(dir);
   rec.WriteScenario(config::ScenarioToYaml(sc));
   PrintHeader(sc, problem,
-              "dist: " + rh.plan.Describe() + " on DDS domain " + std::to_string(rh.domain));
+              "dist: " + rh.plan.Describe() + " on DDS domain " + std::to_string(rh.domain) +
+                  ", mission " + rh.mission);
   const LaunchResult lr = RunRecordHost(sc, rh, dir);
   if (!lr.ok()) return 3;
   StaticMissionResult result;
-  record::StaticActorOutcomeFromJson(nlohmann::json::parse(std::ifstream(dir + "/actor.json")),
-                                     &result.ipas, nullptr);
+  const nlohmann::json actor_out = nlohmann::json::parse(std::ifstream(dir + "/actor.json"));
+  record::StaticActorOutcomeFromJson(actor_out, &result.ipas, nullptr);
   const nlohmann::json referee = nlohmann::json::parse(std::ifstream(dir + "/referee.json"));
+  if (!OutputsOfMission(rh.mission, actor_out, referee, dir)) return 3;
   record::StaticRefereeFromJson(referee, &result);
   if (result.scores.size() != result.ipas.iterations.size()) {
     std::fprintf(stderr, "ipas: the referee scored %zu plans of %zu\n", result.scores.size(),
                  result.ipas.iterations.size());
     return 3;
   }
-  const int rc = RecordAndPrint(sc, problem, result, rec, "dist", dir, quiet);
+  const int rc = RecordAndPrint(sc, problem, result, rec, "dist", dir, quiet, rh.mission);
   const int ticks = referee.value("ticks", 1);
   std::printf("distributed mission: %zu processes, %d iterations in %.2f s wall (lockstep alone "
               "%.0f us per iteration)\n",
