@@ -33,13 +33,7 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
                  "Mission id: the DDS partition of this mission's samples; every process of one "
                  "mission must be given the same (default: " +
                      std::string(transport::kDefaultMission) + ")")
-      ->check(CLI::Validator(
-          [](const std::string& id) {
-            return transport::ValidMissionId(id)
-                       ? std::string()
-                       : "a mission id is 1 to 64 letters, digits, '_' or '-', got '" + id + "'";
-          },
-          "ID"));
+      ->check(CLI::Validator(transport::MissionIdError, "ID"));
   app.add_option("--out", o.out, "Output JSON");
   app.add_option("--wait", o.wait_s, "Bound on every wait for a peer (s)");
   app.add_option("--discovery-server", discovery_server,
@@ -106,7 +100,8 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
     return 2;
   }
   spdlog::info("{} on DDS domain {}, mission {} ({} discovery, {}), scenario {} (kind {}, seed {})",
-               name, o.domain, o.mission, o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
+               name, o.domain, o.mission,
+               o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
                o.realtime_factor > 0.0 ? "realtime x" + std::to_string(o.realtime_factor)
                                        : std::string("lockstep"),
                sc.name, sc.kind, sc.seed);

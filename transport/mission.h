@@ -25,6 +25,13 @@ inline bool ValidMissionId(const std::string& id) {
   return true;
 }
 
+// Empty for a valid id, else what is wrong with it (for command lines and exceptions).
+inline std::string MissionIdError(const std::string& id) {
+  return ValidMissionId(id) ? std::string()
+                            : "a mission id is 1 to 64 letters, digits, '_' or '-', got '" + id +
+                                  "'";
+}
+
 // "ipas_<id>"; "ipas_*" (a partition expression matching every mission) for kAnyMission.
 inline std::string MissionPartition(const std::string& mission) { return "ipas_" + mission; }
 

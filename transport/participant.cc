@@ -192,10 +192,8 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
                                 std::to_string(kMaxDomainId) + "], got " +
                                 std::to_string(options.domain_id));
   }
-  if (!ValidMissionId(options.mission) && options.mission != kAnyMission) {
-    throw std::invalid_argument("transport: a mission id is 1 to 64 letters, digits, '_' or '-', "
-                                "got '" + options.mission + "'");
-  }
+  if (options.mission != kAnyMission && !ValidMissionId(options.mission))
+    throw std::invalid_argument("transport: " + MissionIdError(options.mission));
   const std::string file =
       options.profiles_file.empty() ? DefaultProfilesFile() : options.profiles_file;
   LoadProfiles(file);

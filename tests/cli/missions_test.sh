@@ -58,6 +58,13 @@ pair() {
   echo "$name: $a (mission $ma) and $b (mission $mb) on domain $domain: both equal their solo runs"
 }
 
+# Refused before anything starts: a malformed id, an id for an in-process run.
+"$ipas" run "$src/configs/ipast_illustrative.yaml" --mission 'a b' --out "$tmp/bad" --no-plot > /dev/null 2>&1; rc=$?
+[ "$rc" -eq 2 ] || fail "a malformed --mission: exit $rc, want 2"
+"$ipas" run "$src/configs/ipast_illustrative.yaml" --engine inproc --mission m1 --out "$tmp/bad" --no-plot > /dev/null 2>&1; rc=$?
+[ "$rc" -eq 2 ] || fail "--mission with --engine inproc: exit $rc, want 2"
+[ ! -e "$tmp/bad" ] || fail "a refused run made a record"
+
 pair different ipast_illustrative ipast_doors
 pair copies ipast_illustrative ipast_illustrative
 sleep 0.5

@@ -34,15 +34,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 3;
 
 // --mission ID (docs/PROTOCOL.md, Mission identity).
-CLI::Validator MissionId() {
-  return CLI::Validator(
-      [](const std::string& id) {
-        return ipas::transport::ValidMissionId(id)
-                   ? std::string()
-                   : "a mission id is 1 to 64 letters, digits, '_' or '-', got '" + id + "'";
-      },
-      "ID");
-}
+CLI::Validator MissionId() { return CLI::Validator(ipas::transport::MissionIdError, "ID"); }
 
 std::string UniqueDir(const std::string& base) {
   std::string d = base;
@@ -66,6 +58,11 @@ int Run(const std::string& scenario_file, const std::string& out, long long seed
   }
   if (engine == "inproc" && dist.start_delay_s > 0.0) {
     std::fprintf(stderr, "ipas: error: --start-delay needs --engine dist\n");
+    return kExitBadInput;
+  }
+  if (engine == "inproc" && !dist.mission.empty()) {
+    std::fprintf(stderr, "ipas: error: --mission needs --engine dist (an in-process run has no "
+                         "DDS and no mission id)\n");
     return kExitBadInput;
   }
   const std::string dir =
@@ -233,8 +230,8 @@ int main(int argc, char** argv) {
   int mon_domain = 0, mon_every = 100;
   double mon_idle = 30.0;
   CLI::App* mon = app.add_subcommand(
-      "monitor", "Live, read-only view of a mission on a DDS domain: plans, progress and the stop "
-                 "tick (exit 0 there). A lockstep mission can be over before a monitor discovers "
+      "monitor", "Live, read-only view of the missions on a DDS domain (one: --mission): plans, "
+                 "progress and the stop tick (exit 0 there). A lockstep mission can be over before a monitor discovers "
                  "it: start it with run --start-delay");
   mon->add_option("--domain", mon_domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
   std::string mon_mission = ipas::transport::kAnyMission;
