@@ -110,6 +110,7 @@ nlohmann::json Record(const mission::MissionSetup& m, const mission::FieldRole& 
   out["ticks_wall_s"] = ports.ticks_wall_s;  // tick 0 to the last tick-done: the lockstep itself
   out["ticks"] = role.last_tick() + 1;
   out["time_mode"] = realtime ? "realtime" : "lockstep";
+  out["mission_id"] = o.mission;
   out["dropped_samples"] = role.inbound().ToJson();
   // Truth samples written per sensor, and those withheld from sensors the mission had dropped.
   out["truth_written"] = role.written();

@@ -22,24 +22,24 @@ bool SensorNode::Measures(int tick) const {
   return !stood_down_ && tick >= arrive_tick_ && tick % m_ticks_ == 0;
 }
 
-SensorReport SensorNode::Presence(int tick) {
+SensorReport SensorNode::Stamp(int tick) {
   SensorReport r;
   r.sensor_id = id_;
   r.seq = reports_++;
   r.tick = tick;
   r.vertex = vertex_;
   r.assigned_basis = assigned_;
+  return r;
+}
+
+SensorReport SensorNode::Presence(int tick) {
+  SensorReport r = Stamp(tick);
   r.state = SensorState::kIdle;
   return r;
 }
 
 SensorReport SensorNode::Report(int tick, double true_threat) {
-  SensorReport r;
-  r.sensor_id = id_;
-  r.seq = reports_++;
-  r.tick = tick;
-  r.vertex = vertex_;
-  r.assigned_basis = assigned_;
+  SensorReport r = Stamp(tick);
   if (stood_down_) {
     r.state = SensorState::kIdle;
   } else if (tick < arrive_tick_) {

@@ -25,6 +25,8 @@ class SensorNode {
   SensorReport Presence(int tick);
 
  private:
+  // A report of this tick with its id, next seq, vertex and basis; state and measurement unset.
+  SensorReport Stamp(int tick);
   int id_, vertex_, assigned_;
   double noise_std_;
   int m_ticks_;
