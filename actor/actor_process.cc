@@ -96,6 +96,7 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   std::ofstream(o.out) << record.dump() << '\n';
   // Leave only once the field simulator and the sensors have our last samples.
   ports.done_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  if (ports.link) ports.link->WaitForAcknowledgments(std::min(o.wait_s, runtime::kAckBound));
   ports.plan_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   return 0;
 }

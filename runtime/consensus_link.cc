@@ -29,6 +29,18 @@ bool ConsensusLink::WaitForPeers(double wait_s) {
   return true;
 }
 
+void ConsensusLink::WaitForAcknowledgments(double bound_s) {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(bound_s));
+  for (auto& w : out_) {
+    if (!w) continue;
+    const auto left = until - std::chrono::steady_clock::now();
+    if (left <= left.zero()) return;
+    w->WaitForAcknowledgments(left);
+  }
+}
+
 bool ConsensusLink::Send(int to, const mission::ConsensusEnvelope& m) {
   return out_.at(static_cast<std::size_t>(to))->Write(ToWire(m));
 }

@@ -23,6 +23,9 @@ class ConsensusLink final : public mission::ConsensusPort {
   ConsensusLink(const transport::Participant& part, int self, int n_nodes,
                 estimation::EstimationMode mode, int n_p);
   bool WaitForPeers(double wait_s);
+  // Leaving: waits, at most `bound_s` in all, until every peer acknowledged what this node sent
+  // (a node that left at once could take its last round's messages with it).
+  void WaitForAcknowledgments(double bound_s);
   bool Send(int to, const mission::ConsensusEnvelope& m) override;
   std::optional<mission::ConsensusEnvelope> Take() override;
   // Blocks up to `slice` for a message (kept for the next Take).

@@ -133,6 +133,7 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   }
   // Leave only once the actor has the last report.
   ports.report_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
+  if (ports.link) ports.link->WaitForAcknowledgments(std::min(o.wait_s, runtime::kAckBound));
   return 0;
 }
 
