@@ -10,23 +10,6 @@ namespace ipas::actor {
 namespace tr = ipas::transport;
 using runtime::Seconds;
 
-void JournalFiles::Load(const JournalHeader& h) {
-  contents_ = ActorJournalFile::Read(dir_, h, &state_);
-  loaded_ = true;
-}
-
-void JournalFiles::Create(const JournalHeader& h) {
-  file_ = std::make_unique<ActorJournalFile>(ActorJournalFile::Create(dir_, h));
-}
-
-JournalContents JournalFiles::Read(const JournalHeader& h, ActorCheckpoint* state) {
-  if (!loaded_) Load(h);
-  *state = state_;
-  return contents_;
-}
-
-void JournalFiles::Reopen() { file_ = std::make_unique<ActorJournalFile>(ActorJournalFile::Open(dir_)); }
-
 Ports::Ports(const tr::Participant& part, bool realtime, const runtime::ProcessOptions& o)
     : report_r(part, tr::kSensorReportTopic,
                realtime ? tr::kStreamReaderProfile : tr::kDurableReaderProfile),

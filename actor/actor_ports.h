@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "ipas/actor_journal.h"
+#include "mission/file_journal.h"
 #include "mission/ports.h"
 #include "runtime/consensus_link.h"
 #include "runtime/driver.h"
@@ -17,29 +17,6 @@
 #include "transport/writer.h"
 
 namespace ipas::actor {
-
-// The checkpoint files (ipas/actor_journal.h) as the role's journal port. The journal is read
-// once, before the participant (it says which restart this is); Read() gives that reading.
-class JournalFiles final : public mission::JournalPort {
- public:
-  explicit JournalFiles(std::string dir) : dir_(std::move(dir)) {}
-  // Reads the journal and state (throws std::runtime_error on a bad journal).
-  void Load(const JournalHeader& h);
-  const JournalContents& contents() const { return contents_; }
-  void Create(const JournalHeader& h) override;
-  JournalContents Read(const JournalHeader& h, ActorCheckpoint* state) override;
-  void Reopen() override;
-  void AppendTick(const JournalTick& t) override { file_->AppendTick(t); }
-  void AppendFault(const JournalFault& f) override { file_->AppendFault(f); }
-  void WriteState(const ActorCheckpoint& c) override { file_->WriteState(c); }
-
- private:
-  std::string dir_;
-  bool loaded_ = false;
-  JournalContents contents_;
-  ActorCheckpoint state_;
-  std::unique_ptr<ActorJournalFile> file_;
-};
 
 class Ports final : public runtime::Logged<mission::ActorPorts>, public runtime::WaitPort {
  public:
@@ -66,7 +43,7 @@ class Ports final : public runtime::Logged<mission::ActorPorts>, public runtime:
   transport::Writer<msg::Plan> plan_w;
   transport::Writer<msg::MissionStatus> status_w;
   std::unique_ptr<runtime::ConsensusLink> link;
-  std::unique_ptr<JournalFiles> journal;
+  std::unique_ptr<mission::FileJournal> journal;
 
  private:
   double wait_s_;

@@ -1,7 +1,6 @@
 #include "actor/actor_process.h"
 
 #include <algorithm>
-#include <fstream>
 #include <memory>
 
 #include <spdlog/spdlog.h>
@@ -12,6 +11,7 @@
 #include "record/ipast_json.h"
 #include "runtime/driver.h"
 #include "runtime/process.h"
+#include "util/file_write.h"
 
 namespace ipas::actor {
 
@@ -20,20 +20,26 @@ namespace {
 namespace tr = ipas::transport;
 using runtime::Seconds;
 
+// key_mean, key_median and key_p90 of the times `us` (none when there are none).
+void AddTimes(nlohmann::json* j, const std::string& key, std::vector<double> us) {
+  if (us.empty()) return;
+  double sum = 0.0;
+  for (double c : us) sum += c;
+  std::sort(us.begin(), us.end());
+  (*j)[key + "_mean"] = sum / us.size();
+  (*j)[key + "_median"] = us[us.size() / 2];
+  (*j)[key + "_p90"] = us[us.size() * 9 / 10];
+}
+
 // The actor's record: its outcome, its own compute time per tick, what it refused, and how many
 // reports (and measurements) it took, each exactly once.
 nlohmann::json Record(const mission::MissionSetup& m, const mission::ActorRole& role) {
   const mission::ActorOutcome& out = role.outcome();
   nlohmann::json j = m.is_static ? record::StaticActorOutcomeToJson(out.ipas, out.dropped_reports)
                                  : record::ActorOutcomeToJson(out.ipast);
-  std::vector<double> us = role.compute_us();
-  if (!us.empty()) {
-    double sum = 0.0;
-    for (double c : us) sum += c;
-    std::sort(us.begin(), us.end());
-    j["compute_wall_us_mean"] = sum / us.size();
-    j["compute_wall_us_median"] = us[us.size() / 2];
-  }
+  AddTimes(&j, "compute_wall_us", role.compute_us());
+  // Checkpoints only (faults.actor_restarts): the journal's share of each tick.
+  AddTimes(&j, "checkpoint_wall_us", role.checkpoint_us());
   j["dropped_samples"] = role.inbound().ToJson();
   j["reports_taken"] = role.ledger().taken();
   j["measurement_reports_taken"] = role.ledger().measurements_taken();
@@ -51,8 +57,8 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   const bool realtime = o.realtime_factor > 0.0;
   // Resumed: the checkpoint is read first, as it also says which restart this is (unless the
   // launcher did), hence the participant id.
-  std::unique_ptr<JournalFiles> journal;
-  if (!o.checkpoint_dir.empty()) journal = std::make_unique<JournalFiles>(o.checkpoint_dir);
+  std::unique_ptr<mission::FileJournal> journal;
+  if (!o.checkpoint_dir.empty()) journal = std::make_unique<mission::FileJournal>(o.checkpoint_dir);
   tr::ParticipantOptions po = runtime::Participant(o);
   if (o.resume) {
     try {
@@ -91,7 +97,8 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   mission::ActorRole role(m, ports, ro);
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
-  std::ofstream(o.out) << Record(m, role).dump() << '\n';
+  // Whole or not at all; a failure (a full disk) ends the process with exit 5, naming the file.
+  util::WriteFileAtomically(o.out, Record(m, role).dump() + "\n");
   // Leave only once the field simulator and the sensors have our last samples.
   ports.done_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   ports.plan_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));

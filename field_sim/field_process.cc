@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -19,6 +18,7 @@
 #include "transport/reader.h"
 #include "transport/shutdown.h"
 #include "transport/writer.h"
+#include "util/file_write.h"
 
 namespace ipas::field_sim {
 
@@ -153,7 +153,7 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   if (role.inbound().counter().total() > 0)
     spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());
-  std::ofstream(o.out) << Record(m, role, ports, o).dump() << '\n';
+  util::WriteFileAtomically(o.out, Record(m, role, ports, o).dump() + "\n");
   spdlog::info("referee: {} plans scored", role.plans_scored());
   return 0;
 }

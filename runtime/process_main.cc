@@ -11,6 +11,7 @@
 #include "config/yaml_reader.h"
 #include "transport/participant.h"
 #include "transport/shutdown.h"
+#include "util/file_write.h"
 
 namespace ipas::runtime {
 
@@ -157,6 +158,10 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
   } catch (const config::ConfigError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const util::FileError& e) {
+    // The log may be on the same full disk: the exit code tells the launcher all the same.
+    spdlog::error("{}", e.what());
+    return kExitFileNotWritten;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 4;

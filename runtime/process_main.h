@@ -9,7 +9,9 @@ namespace ipas::runtime {
 
 using ProcessFn = int (*)(const config::Scenario&, const ProcessOptions&);
 
-// Exit codes: 0 done, 2 bad arguments or scenario, 3 a peer did not answer, 4 DDS error.
+// Exit codes: 0 done, 2 bad arguments or scenario, 3 a peer did not answer, 4 DDS error,
+// 5 a file the process must write (its --out, the actor's checkpoint) could not be written.
+inline constexpr int kExitFileNotWritten = 5;
 int ProcessMain(int argc, char** argv, const char* name, const char* what, ProcessFn fn,
                 bool takes_sensor_id);
 

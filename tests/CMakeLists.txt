@@ -59,6 +59,8 @@ ipas_add_test(ipas/actor_checkpoint_test.cpp)
 ipas_add_test(ipas/actor_journal_file_test.cpp)
 ipas_add_test(ipas/actor_replay_test.cpp)
 ipas_add_test(ipas/actor_restart_test.cpp)
+ipas_add_test(ipas/actor_journal_sync_test.cpp)
+ipas_add_test(util/file_write_test.cpp)
 
 # DDS transport. Each executable has its own domain id (110-112) so parallel tests never cross.
 ipas_add_test(transport/bounded_queue_test.cpp)
@@ -71,6 +73,8 @@ target_link_libraries(qos_profiles_test PRIVATE ipas::transport)
 target_compile_definitions(qos_profiles_test PRIVATE IPAS_TEST_DOMAIN=111)
 ipas_add_test(transport/shutdown_test.cpp)
 target_link_libraries(shutdown_test PRIVATE ipas::transport)
+ipas_add_test(transport/shm_files_test.cpp)
+target_link_libraries(shm_files_test PRIVATE ipas::transport)
 add_test(NAME transport.ddsping_two_processes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/ddsping_test.py $<TARGET_FILE:ipas_ddsping>)
 set_tests_properties(transport.ddsping_two_processes PROPERTIES
@@ -147,17 +151,19 @@ set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEO
 # mission: an injected sensor kill (the record equals the in-process engine's with the same fault),
 # a sensor hang (SIGSTOP) that is lost and rejoins, the field simulator or the actor killed
 # (everyone ends with that reason), the actor killed and restarted from its checkpoint (at chosen
-# ticks, or from outside).
+# ticks, or from outside), the launcher SIGKILLed (its children end with it), the record on a full
+# disk (exit 5, the file and the reason named, the record marked incomplete). Each also checks
+# that /dev/shm keeps nothing of the mission (tests/cli/shm_check.py).
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131
                     actor_restart:133 actor_kill_anywhere:134 sensor_kill_liveliness:135
-                    faults_demo:136)
+                    faults_demo:136 launcher_kill:137 full_disk:138)
   string(REPLACE ":" ";" cd ${case_domain})
   list(GET cd 0 fault_case)
   list(GET cd 1 fault_domain)
   add_test(NAME fault.${fault_case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_test.sh $<TARGET_FILE:ipas> ${PROJECT_SOURCE_DIR} ${fault_case})
   set_tests_properties(fault.${fault_case} PROPERTIES LABELS "integration;fault" TIMEOUT 120
-                       RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=${fault_domain})
+                       SKIP_RETURN_CODE 77 RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=${fault_domain})
 endforeach()
 
 # Bad input (docs/PROTOCOL.md, Sample validation): the rogue publisher's 54 kinds of malformed
@@ -171,3 +177,4 @@ set_tests_properties(fault.rogue_publisher PROPERTIES LABELS "integration;fault"
 ipas_add_test(mission/actor_role_test.cpp)
 ipas_add_test(mission/sensor_role_test.cpp)
 ipas_add_test(mission/field_role_test.cpp)
+ipas_add_test(mission/actor_torn_journal_test.cpp)

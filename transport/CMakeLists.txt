@@ -3,6 +3,7 @@
 add_library(ipas_transport STATIC
   participant.cc
   shutdown.cc
+  shm_files.cc
 )
 add_library(ipas::transport ALIAS ipas_transport)
 target_include_directories(ipas_transport PUBLIC ${PROJECT_SOURCE_DIR})

@@ -271,10 +271,11 @@ std::string ReplayJournal(const std::vector<JournalTick>& ticks, ActorNode* acto
 
 ActorJournalFile ActorJournalFile::Create(const std::string& dir, const JournalHeader& header) {
   std::filesystem::create_directories(dir);
-  std::ofstream f(JournalPath(dir), std::ios::trunc);
-  f << HeaderToJson(header).dump() << '\n';
-  if (!f) throw std::runtime_error("cannot write " + JournalPath(dir));
+  // The header in place (and durable) before the file has any tick.
+  util::WriteFileAtomically(JournalPath(dir), HeaderToJson(header).dump() + "\n",
+                            util::Sync::kDurable);
   std::filesystem::remove(StatePath(dir));
+  util::SyncDirectory(dir);
   return ActorJournalFile(dir);
 }
 
@@ -349,21 +350,18 @@ ActorJournalFile ActorJournalFile::Open(const std::string& dir) {
   if (!f) throw std::runtime_error("no actor journal at " + path);
   std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   const std::size_t keep = all.empty() || all.back() == '\n' ? all.size() : all.rfind('\n') + 1;
-  if (keep != all.size()) std::filesystem::resize_file(path, keep);
+  if (keep != all.size())
+    util::TruncateFile(path, static_cast<long long>(keep), util::Sync::kDurable);
   return ActorJournalFile(dir);
 }
 
-ActorJournalFile::ActorJournalFile(std::string dir) : dir_(std::move(dir)) {
-  std::FILE* f = std::fopen(JournalPath(dir_).c_str(), "a");
-  if (f == nullptr) throw std::runtime_error("cannot append to " + JournalPath(dir_));
-  file_.reset(f, [](std::FILE* p) { std::fclose(p); });
-}
+ActorJournalFile::ActorJournalFile(std::string dir)
+    : dir_(std::move(dir)),
+      file_(std::make_shared<util::AppendFile>(JournalPath(dir_), util::Sync::kDurable)) {}
 
 void ActorJournalFile::AppendLine(const std::string& line) {
-  // The whole line, then a flush: the file holds every line completed so far.
-  const std::string l = line + "\n";
-  if (std::fwrite(l.data(), 1, l.size(), file_.get()) != l.size() || std::fflush(file_.get()) != 0)
-    throw std::runtime_error("cannot append to " + JournalPath(dir_));
+  // The whole line in one write, then on the disk: the file holds every line completed so far.
+  file_->Append(line + "\n");
 }
 
 void ActorJournalFile::AppendTick(const JournalTick& t) {
@@ -380,13 +378,7 @@ void ActorJournalFile::AppendFault(const JournalFault& f) {
 }
 
 void ActorJournalFile::WriteState(const ActorCheckpoint& c) {
-  const std::string path = StatePath(dir_), tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << CheckpointToJson(c).dump() << '\n';
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  util::WriteFileAtomically(StatePath(dir_), CheckpointToJson(c).dump() + "\n", util::Sync::kDurable);
 }
 
 }  // namespace ipas

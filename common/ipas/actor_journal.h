@@ -19,7 +19,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -30,6 +29,7 @@
 
 #include "ipas/ipast.h"
 #include "ipas/validate.h"
+#include "util/file_write.h"
 
 namespace ipas {
 
@@ -105,11 +105,14 @@ std::string ReplayJournal(const std::vector<JournalTick>& ticks, ActorNode* acto
                           ActorStep* last_step);
 
 // The journal and state files of one actor, in a directory:
-//   DIR/journal.jsonl  header line, then one line per completed tick or fault (appended, flushed)
+//   DIR/journal.jsonl  header line, then one line per completed tick or fault (appended)
 //   DIR/state.json     the latest ActorCheckpoint (written to a temporary file, then renamed)
-// A process that dies loses at most the line it was writing: Read() ignores a torn last line and
-// Open() cuts it off before appending. Not fsync'ed: survives the death of the process, not of
-// the host.
+// Durable: each journal line is on the disk (fdatasync) before AppendTick/AppendFault returns,
+// the state file is fsync'ed before its rename, and the directory after creating the journal and
+// after each rename, so a checkpoint survives the death of the host, not only of the process.
+// What a death (of either) can leave is a journal whose last line is cut short: Read() ignores a
+// torn last line (one without its newline) and Open() cuts it off before appending. Every write
+// is checked: a failure throws util::FileError naming the file and the reason.
 class ActorJournalFile {
  public:
   // A new journal (an existing one is replaced). Throws std::runtime_error on I/O errors.
@@ -131,8 +134,8 @@ class ActorJournalFile {
   explicit ActorJournalFile(std::string dir);
   void AppendLine(const std::string& line);
   std::string dir_;
-  // The journal, open for appending; every line is flushed (written to the kernel) at once.
-  std::shared_ptr<std::FILE> file_;
+  // The journal, open for appending.
+  std::shared_ptr<util::AppendFile> file_;
 };
 
 }  // namespace ipas

@@ -11,6 +11,7 @@ add_library(ipas_mission STATIC
   field_role.cc
   actor_role.cc
   inproc_engine.cc
+  file_journal.cc
 )
 add_library(ipas::mission ALIAS ipas_mission)
 ipas_layer(ipas_mission)

@@ -183,9 +183,11 @@ void ActorRole::RunTick() {
     // The checkpoint of tick k, before anyone hears of the tick. The state file every
     // kStateEvery ticks and at the end (a rewrite costs more than a lockstep tick); the journal
     // line carries the tick's digest, so every tick is checked on a resume all the same.
+    const auto c0 = Clock::now();
     const ActorCheckpoint state = SnapshotActor(*core_->Node(), k_, step, ledger_);
     journal_->AppendTick({k_, changes_, given, CheckpointDigest(state)});
     if (k_ % kStateEvery == 0 || done_) journal_->WriteState(state);
+    checkpoint_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
   }
   changes_.clear();
   if (!Publish(k_, done_msg_)) return;
@@ -219,11 +221,16 @@ bool ActorRole::Resume() {
   // The state file is of the last journaled tick (then it must equal the replayed state bit for
   // bit) or of an earlier one (written every kStateEvery ticks; then it must be what that tick
   // journaled). None: the actor died before tick 0's was written.
+  if (saved.tick > k_ - 1)
+    return Fail("cannot resume from " + options_.checkpoint_where + ": the state file is of tick " +
+                std::to_string(saved.tick) + ", after the journal's last whole tick " +
+                std::to_string(k_ - 1) + " (the journal lost its end), so neither can be trusted"),
+           false;
   if (k_ > 0 && saved.tick >= 0) {
     const ActorCheckpoint now = SnapshotActor(*core_->Node(), k_ - 1, last, ledger_);
     const std::string diff =
         saved.tick == k_ - 1 ? CompareCheckpoints(saved, now)
-        : saved.tick < k_ - 1 && CheckpointDigest(saved) == jc.ticks[saved.tick].digest
+        : CheckpointDigest(saved) == jc.ticks[saved.tick].digest
             ? ""
             : "the state file (tick " + std::to_string(saved.tick) + ") is not what the journal holds";
     if (!diff.empty())

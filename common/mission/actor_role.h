@@ -51,6 +51,9 @@ class ActorRole {
   int published() const { return static_cast<int>(published_); }
   int late_reports() const { return late_; }
   const std::vector<double>& compute_us() const { return compute_us_; }
+  // Per journaled tick: the wall time of its checkpoint (the journal line, on the disk, and every
+  // kStateEvery ticks the state file), which the tick's outputs wait for.
+  const std::vector<double>& checkpoint_us() const { return checkpoint_us_; }
   const Inbound& inbound() const { return in_; }
   const ReportLedger& ledger() const { return ledger_; }
   long consensus_dropped() const { return step_.dropped(); }
@@ -102,6 +105,7 @@ class ActorRole {
   std::size_t published_ = 0;
   int late_ = 0;
   std::vector<double> compute_us_;
+  std::vector<double> checkpoint_us_;
   NetworkView view_;
   ConsensusStep step_;
   ActorOutcome outcome_;

@@ -1,9 +1,27 @@
 #include "record/ipast_json.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <stdexcept>
 
 namespace ipas::record {
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + " is not a whole JSON document (" + std::to_string(text.size()) +
+                             " bytes): " + e.what());
+  }
+}
 
 namespace {
 using nlohmann::json;

@@ -4,12 +4,19 @@
 // returns. Doubles round-trip bit for bit (17 significant digits); NaN travels as null.
 #pragma once
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "ipas/ipast.h"
 #include "ipas/mission.h"
 
 namespace ipas::record {
+
+// The JSON document in `path` (a process's output: actor.json, referee.json). Throws
+// std::runtime_error naming the file: missing or unreadable (with the system's reason), or not
+// one whole JSON document (with the parser's reason).
+nlohmann::json ReadJsonFile(const std::string& path);
 
 nlohmann::json ActorOutcomeToJson(const IpastMissionResult& r);
 void ActorOutcomeFromJson(const nlohmann::json& j, IpastMissionResult* r);

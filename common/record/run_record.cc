@@ -1,12 +1,17 @@
 #include "record/run_record.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "util/file_write.h"
 
 namespace ipas::record {
 
@@ -38,25 +43,38 @@ RunRecord::RunRecord(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create run directory " + dir + ": " + ec.message());
-  events_.open(dir + "/events.jsonl");
-  if (!events_) throw std::runtime_error("cannot write " + dir + "/events.jsonl");
+  util::WriteFileAtomically(dir_ + "/" + kIncompleteMarker,
+                            "This record is being written, or its writing failed (the run's "
+                            "output says why): summary.json is written last, and this file is "
+                            "removed once it is in place.\n");
 }
 
-void RunRecord::WriteScenario(const std::string& yaml) {
-  std::ofstream f(dir_ + "/scenario.yaml");
-  f << yaml;
-  if (!f) throw std::runtime_error("cannot write " + dir_ + "/scenario.yaml");
+void RunRecord::WriteScenario(const std::string& yaml) { WriteFile("scenario.yaml", yaml); }
+
+void RunRecord::WriteFile(const std::string& name, const std::string& contents) {
+  util::WriteFileAtomically(dir_ + "/" + name, contents);
 }
 
-void RunRecord::Event(const nlohmann::json& e) {
-  events_ << e.dump() << '\n';
-  events_.flush();
+void RunRecord::Event(const nlohmann::json& e) { events_.push_back(e.dump()); }
+
+void RunRecord::Finish(const nlohmann::json& summary) {
+  std::string events;
+  for (const std::string& e : events_) events += e + "\n";
+  WriteFile("events.jsonl", events);
+  WriteFile("summary.json", summary.dump(2) + "\n");
+  const std::string marker = dir_ + "/" + kIncompleteMarker;
+  if (std::remove(marker.c_str()) != 0 && errno != ENOENT)
+    throw util::FileError("remove", marker, errno);
+  finished_ = true;
 }
 
-void RunRecord::WriteSummary(const nlohmann::json& s) {
-  std::ofstream f(dir_ + "/summary.json");
-  f << s.dump(2) << '\n';
-  if (!f) throw std::runtime_error("cannot write " + dir_ + "/summary.json");
+void RunRecord::MarkIncomplete(const std::string& why) {
+  try {
+    util::WriteFileAtomically(dir_ + "/" + kIncompleteMarker,
+                              "This record is incomplete: " + why + "\n");
+  } catch (const std::exception&) {
+    // The marker from the constructor stays; the caller reports `why` itself.
+  }
 }
 
 nlohmann::json IterationEvent(const IterationRecord& rec, const Score& score) {
@@ -225,14 +243,14 @@ std::vector<nlohmann::json> IpastEvents(const IpastMissionResult& r, const Ipast
   return out;
 }
 
-void WriteIpastTimeline(const std::string& file, const IpastMissionResult& r, double dt_kf) {
-  std::ofstream f(file);
+std::string IpastTimelineCsv(const IpastMissionResult& r, double dt_kf) {
+  std::ostringstream f;
   f << "tick,t,var_current,eps1_current,var_final,eps1_final\n";
   f.precision(12);
   for (const IpastTimelinePoint& p : r.timeline)
     f << p.tick << ',' << p.tick * dt_kf << ',' << p.var_current << ',' << p.eps1_current << ','
       << p.var_watch << ',' << p.eps1_watch << '\n';
-  if (!f) throw std::runtime_error("cannot write " + file);
+  return f.str();
 }
 
 nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& problem,

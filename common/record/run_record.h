@@ -1,10 +1,16 @@
 // The run record: runs/<id>/ with the resolved scenario, events.jsonl (one JSON
 // object per line) and summary.json. Keys of machine-dependent values contain "wall" or "host",
 // so two records of the same seeded run compare equal field by field once those are dropped.
+//
+// Every file is written whole (util::WriteFileAtomically: a temporary name, renamed when
+// complete) and every write is checked. While a record is being written, and when its writing
+// failed, its directory holds the file INCOMPLETE (saying why when that could be written);
+// summary.json is written last and INCOMPLETE removed after it. So a directory with summary.json
+// and without INCOMPLETE is a whole record; nothing in it is ever silently cut short.
 #pragma once
 
-#include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,18 +20,30 @@
 
 namespace ipas::record {
 
+// The marker file of a record that is not (yet) whole.
+inline constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
 class RunRecord {
  public:
-  // Creates dir (and parents). Throws std::runtime_error if it cannot be written.
+  // Creates dir (and parents) and the INCOMPLETE marker. Throws util::FileError (or
+  // std::runtime_error) if it cannot be written.
   explicit RunRecord(const std::string& dir);
   const std::string& dir() const { return dir_; }
+  // The files; each throws util::FileError naming the file and the reason.
   void WriteScenario(const std::string& yaml);
+  void WriteFile(const std::string& name, const std::string& contents);
+  // Kept in memory, written to events.jsonl by Finish.
   void Event(const nlohmann::json& e);
-  void WriteSummary(const nlohmann::json& s);
+  // events.jsonl, then summary.json, then INCOMPLETE removed.
+  void Finish(const nlohmann::json& summary);
+  // Best effort (never throws): says in INCOMPLETE why the record is not whole.
+  void MarkIncomplete(const std::string& why);
+  bool finished() const { return finished_; }
 
  private:
   std::string dir_;
-  std::ofstream events_;
+  std::vector<std::string> events_;
+  bool finished_ = false;
 };
 
 nlohmann::json IterationEvent(const IterationRecord& rec, const Score& score);
@@ -42,7 +60,8 @@ namespace ipas::record {
 // IPAST records: one event per plan start, plan result, reconfiguration and the mission end,
 // in tick order; the per-tick variance timeline as CSV; and the summary.
 std::vector<nlohmann::json> IpastEvents(const IpastMissionResult& r, const IpastOptions& o);
-void WriteIpastTimeline(const std::string& file, const IpastMissionResult& r, double dt_kf);
+// timeline.csv: tick,t,var_current,eps1_current,var_final,eps1_final.
+std::string IpastTimelineCsv(const IpastMissionResult& r, double dt_kf);
 nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& problem,
                             const IpastMissionResult& r);
 

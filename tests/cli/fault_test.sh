@@ -3,14 +3,19 @@
 # mission over Fast DDS:
 #   fault_test.sh IPAS SRC CASE      CASE: sensor_kill | sensor_kill_liveliness | sensor_stop |
 #                                          field_death | actor_death |
-#                                          actor_restart | actor_kill_anywhere | faults_demo
+#                                          actor_restart | actor_kill_anywhere | faults_demo |
+#                                          launcher_kill | full_disk
 # Every case checks that the mission completes (or ends with a clear reason), that the record
-# lists the fault and every membership change, and that no process of ours outlives its bound.
+# lists the fault and every membership change, that no process of ours outlives its bound, and
+# that /dev/shm keeps nothing of the mission that no live process uses (tests/cli/shm_check.py:
+# the files the mission's processes had open or mapped are watched while they run).
 set -u
 ipas="$1"; src="$2"; case_name="$3"
 domain="${IPAS_TEST_DOMAIN:-128}"
 tmp="$(mktemp -d)"
-trap 'pkill -KILL -f -- "--scenario $tmp/" 2>/dev/null; [ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
+SHM_WATCH_PATTERN="--scenario $tmp/" /usr/bin/python3 "$src/tests/cli/shm_check.py" watch "$tmp/shm_seen" &
+watcher=$!
+trap 'kill "$watcher" 2>/dev/null; pkill -KILL -f -- "--scenario $tmp/" 2>/dev/null; umount "$tmp/small" 2>/dev/null; [ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 base="$src/configs/ipast_illustrative.yaml"
 scenario() {  # n_s, then the faults section's lines
@@ -21,6 +26,9 @@ scenario() {  # n_s, then the faults section's lines
 no_leftovers() {
   sleep 0.5
   if pgrep -f -- "--scenario $tmp/" >/dev/null; then pgrep -af -- "--scenario $tmp/"; fail "a mission process outlived the mission"; fi
+  kill "$watcher"; wait "$watcher" 2>/dev/null
+  /usr/bin/python3 "$src/tests/cli/shm_check.py" check "$tmp/shm_seen" || fail "the mission left files in /dev/shm"
+  [ -s "$tmp/shm_seen" ] || fail "no shared-memory file of the mission was seen (is the watch broken?)"
 }
 
 case "$case_name" in
@@ -189,6 +197,54 @@ ok = (len(published) == 2 and actor["reports_taken"] == reports and
       actor["measurements_applied"] == clean["measurements_applied"] and dup > 0)
 sys.exit(0 if ok else 1)
 PY
+    ;;
+  launcher_kill)
+    # The launcher itself SIGKILLed 2.5 s into a realtime (x1) mission: the kernel gives each of
+    # its children its stop signal (PR_SET_PDEATHSIG), so none runs on as an orphan; they end
+    # within a second or two, deleting their DDS participants. The record is marked incomplete.
+    scenario 2
+    "$ipas" run "$tmp/s.yaml" --domain "$domain" --realtime 1 --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1 &
+    run=$!
+    sleep 2.5
+    n=$(pgrep -c -f -- "--scenario $tmp/")
+    [ "$n" -eq 4 ] || { pgrep -af -- "--scenario $tmp/"; fail "$n mission processes run, want 4"; }
+    kill -KILL "$run"
+    t0=$(date +%s.%N)
+    for _ in $(seq 100); do pgrep -f -- "--scenario $tmp/" >/dev/null || break; sleep 0.1; done
+    took=$(/usr/bin/python3 -c "import time; print(f'{time.time() - $t0:.1f}')")
+    if pgrep -f -- "--scenario $tmp/" >/dev/null; then pgrep -af -- "--scenario $tmp/"; fail "mission processes outlived the launcher by $took s"; fi
+    /usr/bin/python3 -c "import sys; sys.exit(0 if $took < 5 else 1)" || fail "the orphans took $took s to end"
+    [ -e "$tmp/d/INCOMPLETE" ] || fail "the record is not marked incomplete"
+    [ ! -e "$tmp/d/summary.json" ] || fail "a summary was written"
+    echo "launcher_kill: the $n mission processes were gone $took s after the launcher's SIGKILL"
+    ;;
+  full_disk)
+    # The record directory on a 40 KB filesystem (a tmpfs the test mounts): actor.json does not
+    # fit. The actor says which file and why (No space left on device) and exits 5; the launcher
+    # says so and that the disk is full; no file of the record is cut short (each is whole or
+    # absent) and the record is marked incomplete.
+    mkdir -p "$tmp/small"
+    mount -t tmpfs -o size=40k tmpfs "$tmp/small" 2>/dev/null || { echo "SKIP: cannot mount a tmpfs here (needs root)"; exit 77; }
+    scenario 2
+    "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/small/d" --no-plot --quiet > "$tmp/d.log" 2>&1; rc=$?
+    cp -r "$tmp/small/d" "$tmp/d"; umount "$tmp/small"
+    [ "$rc" -eq 3 ] || { cat "$tmp/d.log"; fail "exit $rc, want 3"; }
+    grep -q "a mission process failed (actor: exit 5: a file it must write could not be written" "$tmp/d.log" || { cat "$tmp/d.log"; fail "the launcher did not say the actor could not write"; }
+    grep -q "ipas: the filesystem of $tmp/small/d is full or nearly: [0-9]* bytes free of 40960" "$tmp/d.log" || { cat "$tmp/d.log"; fail "the launcher did not say the disk is full"; }
+    grep -q "cannot write $tmp/small/d/actor.json: No space left on device" "$tmp/d.log" "$tmp/d/logs/actor.log" || { cat "$tmp/d.log" "$tmp/d/logs/actor.log"; fail "the file and the reason were not named"; }
+    grep -q "json.exception" "$tmp/d.log" && fail "a JSON parse error instead of the reason"
+    [ -e "$tmp/d/INCOMPLETE" ] || fail "the record is not marked incomplete"
+    [ ! -e "$tmp/d/summary.json" ] || fail "a summary was written"
+    ls "$tmp/d" | grep -q '\.tmp$' && fail "a temporary file was left"
+    /usr/bin/python3 - "$tmp/d" <<'PY' || fail "a record file was cut short"
+import json, os, sys
+d = sys.argv[1]
+for name in sorted(os.listdir(d)):
+    if name.endswith(".json"):
+        json.load(open(os.path.join(d, name)))  # whole, or it would not be there
+print("record files:", " ".join(sorted(os.listdir(d))))
+PY
+    echo "full_disk: $(grep -m1 'a mission process failed' "$tmp/d.log" | sed 's/^ *//')"
     ;;
   *) fail "unknown case $case_name" ;;
 esac

@@ -43,6 +43,7 @@ class ScriptedActor final : public mission::ActorPorts {
   Logs log;
   mission::memory::Journal journal;
   bool journaled = false;
+  mission::JournalPort* files = nullptr;  // a journal on files instead (mission/file_journal.h)
 
   void Info(const std::string& l) override { log.info.push_back(l); }
   void Warn(const std::string& l) override { log.warn.push_back(l); }
@@ -59,7 +60,9 @@ class ScriptedActor final : public mission::ActorPorts {
     return true;
   }
   mission::ConsensusPort* Consensus() override { return nullptr; }
-  mission::JournalPort* Journal() override { return journaled ? &journal : nullptr; }
+  mission::JournalPort* Journal() override {
+    return files != nullptr ? files : (journaled ? &journal : nullptr);
+  }
   bool Rejoin(int, bool) override { return true; }
 };
 

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +14,7 @@
 #include "planning/no_wait_graph.h"
 #include "planning/time_expanded.h"
 #include "study_waiting.h"
+#include "util/file_write.h"
 
 namespace ipas::study {
 
@@ -66,12 +67,9 @@ int RunBenchPlanners(const BenchPlannersOptions& o) {
   const int n_planners = static_cast<int>(std::size(kPlanners));
   std::vector<double> field_ms;
   std::vector<std::vector<double>> plan_ms(n_planners), total_ms(n_planners), expanded(n_planners);
-  std::ofstream csv;
-  if (!o.csv.empty()) {
-    csv.open(o.csv);
-    csv << "field,planner,ms_field,ms_plan,ms_total,expanded,cost\n";
-    csv.precision(10);
-  }
+  std::ostringstream csv;  // written to o.csv (when given) at the end
+  csv << "field,planner,ms_field,ms_plan,ms_total,expanded,cost\n";
+  csv.precision(10);
   auto problem_for = [&](const WaitingInstance& in, const Eigen::MatrixXd& c) {
     planning::TimeExpandedProblem p;
     p.grid = &grid;
@@ -109,10 +107,8 @@ int RunBenchPlanners(const BenchPlannersOptions& o) {
       plan_ms[k].push_back(ms);
       total_ms[k].push_back(f_ms + ms);
       expanded[k].push_back(static_cast<double>(r.expanded));
-      if (csv) {
-        csv << i << ",\"" << kPlanners[k].name << "\"," << f_ms << ',' << ms << ',' << f_ms + ms
-            << ',' << r.expanded << ',' << r.cost << '\n';
-      }
+      csv << i << ",\"" << kPlanners[k].name << "\"," << f_ms << ',' << ms << ',' << f_ms + ms
+          << ',' << r.expanded << ',' << r.cost << '\n';
     }
   }
   std::printf(
@@ -129,7 +125,10 @@ int RunBenchPlanners(const BenchPlannersOptions& o) {
     std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.0f |\n", kPlanners[k].name,
                 Median(total_ms[k]), Max(total_ms[k]), Median(plan_ms[k]), Max(plan_ms[k]),
                 Median(expanded[k]));
-  if (!o.csv.empty()) std::printf("\ncsv: %s\n", o.csv.c_str());
+  if (!o.csv.empty()) {
+    util::WriteFileAtomically(o.csv, csv.str());
+    std::printf("\ncsv: %s\n", o.csv.c_str());
+  }
   if (failures) {
     std::fprintf(stderr, "ipas: %d plans found no path\n", failures);
     return 1;
@@ -164,12 +163,9 @@ int RunTable61(const Table61Options& o) {
     double cost = 0, ms = 0;
     bool ok = false;
   };
-  std::ofstream csv;
-  if (!o.csv.empty()) {
-    csv.open(o.csv);
-    csv << "depth,n_r,layers,case,cost,ms,expanded,ok\n";
-    csv.precision(10);
-  }
+  std::ostringstream csv;  // written to o.csv (when given) at the end
+  csv << "depth,n_r,layers,case,cost,ms,expanded,ok\n";
+  csv.precision(10);
   std::printf(
       "Table 6.1 (Sec. 6.3): three peaks on [0, 1]^2, the centre one fading to 0 at "
       "t = %g s; speed 1, t_step = delta, alpha_m = %g, alpha_w = %g; start (0, 0), "
@@ -230,12 +226,14 @@ int RunTable61(const Table61Options& o) {
                                    "nowait_multires"};
     for (int k = 0; k < 4; ++k) {
       all_ok = all_ok && cells[k].ok;
-      if (csv)
-        csv << depth << ',' << n_r << ',' << n_layers << ',' << names[k] << ',' << cells[k].cost
-            << ',' << cells[k].ms << ',' << expanded[k] << ',' << (cells[k].ok ? 1 : 0) << '\n';
+      csv << depth << ',' << n_r << ',' << n_layers << ',' << names[k] << ',' << cells[k].cost
+          << ',' << cells[k].ms << ',' << expanded[k] << ',' << (cells[k].ok ? 1 : 0) << '\n';
     }
   }
-  if (!o.csv.empty()) std::printf("\ncsv: %s\n", o.csv.c_str());
+  if (!o.csv.empty()) {
+    util::WriteFileAtomically(o.csv, csv.str());
+    std::printf("\ncsv: %s\n", o.csv.c_str());
+  }
   return all_ok ? 0 : 1;
 }
 

@@ -19,6 +19,7 @@
 #include "ipas/options_check.h"
 #include "plot_call.h"
 #include "progress.h"
+#include "util/file_write.h"
 
 #ifndef IPAS_SOURCE_DIR
 #define IPAS_SOURCE_DIR "."
@@ -173,12 +174,12 @@ std::string Table(const config::Scenario& sc, const std::vector<Row>& rows) {
 }
 
 void WriteOutputs(const config::Scenario& sc, const std::vector<Row>& rows, const std::string& dir) {
-  std::ofstream csv(dir + "/compare.csv");
+  std::ostringstream csv;
   csv << "run,mode,graph,rounds,radius,outcome,plans,iterations,incurred_cost,final_variance,"
          "final_eps1,mean_rmse,mean_nees,final_rmse,final_nees,messages_per_node,bytes_per_node,"
          "final_tick,isolated_fraction,wall_s\n";
   csv.precision(12);
-  std::ofstream ts(dir + "/timeseries.csv");
+  std::ostringstream ts;
   ts << "run,mode,tick,t,rmse,nees,var_current,eps1_current,messages,bytes\n";
   ts.precision(10);
   nlohmann::json runs = nlohmann::json::array();
@@ -221,13 +222,15 @@ void WriteOutputs(const config::Scenario& sc, const std::vector<Row>& rows, cons
                     {"isolated_fraction", w.isolated_frac},
                     {"wall_s", w.wall_s}});
   }
-  std::ofstream(dir + "/compare.json")
-      << nlohmann::json{{"scenario", sc.name}, {"seed", sc.seed}, {"dt_kf", sc.ipast.dt_kf},
-                        {"n_p", sc.basis.n_p}, {"n_s", sc.ipast.n_s}, {"runs", runs}}
-             .dump(1)
-      << "\n";
-  std::ofstream(dir + "/scenario.yaml") << config::ScenarioToYaml(sc);
-  if (!csv || !ts) throw std::runtime_error("cannot write the outputs in " + dir);
+  util::WriteFileAtomically(dir + "/compare.csv", csv.str());
+  util::WriteFileAtomically(dir + "/timeseries.csv", ts.str());
+  util::WriteFileAtomically(
+      dir + "/compare.json",
+      nlohmann::json{{"scenario", sc.name}, {"seed", sc.seed}, {"dt_kf", sc.ipast.dt_kf},
+                     {"n_p", sc.basis.n_p}, {"n_s", sc.ipast.n_s}, {"runs", runs}}
+              .dump(1) +
+          "\n");
+  util::WriteFileAtomically(dir + "/scenario.yaml", config::ScenarioToYaml(sc));
 }
 
 void Plot(const std::string& dir) {
@@ -289,7 +292,7 @@ int RunCompare(const CompareOptions& o) {
   progress.Tick(variants.size());
   progress.Finish();
   const std::string md = Table(sc, rows);
-  std::ofstream(o.out_dir + "/compare.md") << md;
+  util::WriteFileAtomically(o.out_dir + "/compare.md", md);
   WriteOutputs(sc, rows, o.out_dir);
   std::printf("%s", md.c_str());
   std::printf("compare: %s\n", o.out_dir.c_str());

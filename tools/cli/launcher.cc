@@ -4,9 +4,8 @@
 #include <netinet/in.h>
 #include <arpa/inet.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,7 +20,10 @@
 
 #include "config/yaml_reader.h"
 #include "mission_watch.h"
+#include "runtime/process_main.h"
+#include "transport/shm_files.h"
 #include "transport/shutdown.h"
+#include "util/file_write.h"
 
 #ifndef IPAS_SOURCE_DIR
 #define IPAS_SOURCE_DIR "."
@@ -30,8 +32,6 @@
 #ifndef IPAS_BIN_DIR
 #define IPAS_BIN_DIR "."
 #endif
-
-extern char** environ;
 
 namespace ipas::cli {
 
@@ -53,7 +53,36 @@ std::string DiscoveryServerProgram() {
   return env != nullptr && env[0] != '\0' ? env : "fast-discovery-server";
 }
 
+// Every process of the mission is gone: the shared-memory files that a killed one left behind
+// (its segment, its ports, the ports it wrote to) are nobody's now; removed, once checked.
+void RemoveLeftShm(const std::set<std::string>& before, int domain) {
+  const transport::ShmSweep sweep = transport::RemoveAbandonedShm(before, domain);
+  if (!sweep.removed.empty())
+    std::fprintf(stderr, "ipas: removed %zu files the mission's killed processes left in /dev/shm\n",
+                 sweep.removed.size());
+  if (!sweep.in_use.empty())
+    std::fprintf(stderr, "ipas: %zu shared-memory segments of domain %d are still in use by another "
+                 "process (%s, ...): left in /dev/shm\n", sweep.in_use.size(), domain,
+                 sweep.in_use.front().c_str());
+}
+
 }  // namespace
+
+std::string ExitText(int rc) {
+  if (rc < 0) return "killed";
+  if (rc == runtime::kExitFileNotWritten) return "exit 5: a file it must write could not be written";
+  return "exit " + std::to_string(rc);
+}
+
+std::string DiskSpaceNote(const std::string& dir) {
+  struct statvfs st {};
+  if (statvfs(dir.c_str(), &st) != 0) return "";
+  const unsigned long long free_bytes = static_cast<unsigned long long>(st.f_bavail) * st.f_frsize;
+  if (free_bytes >= kLowDiskBytes) return "";
+  return "the filesystem of " + dir + " is full or nearly: " + std::to_string(free_bytes) +
+         " bytes free of " +
+         std::to_string(static_cast<unsigned long long>(st.f_blocks) * st.f_frsize);
+}
 
 std::string HostPlan::Describe() const {
   std::string s;
@@ -152,135 +181,6 @@ std::vector<ProcessSpec> MissionProcesses(const HostPlan& plan, const MissionLau
 }
 
 // ---------------------------------------------------------------------------------------------
-// ProcessGroup
-
-ProcessGroup::~ProcessGroup() { KillAll(); }
-
-namespace {
-
-// posix_spawnp of argv with stdout and stderr appended to log_file (if any): 0 or errno.
-int Spawn(const std::vector<std::string>& argv, const std::string& log_file, pid_t* pid) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  if (!log_file.empty()) {
-    posix_spawn_file_actions_addopen(&fa, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  }
-  const int err = posix_spawnp(pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return err;
-}
-
-}  // namespace
-
-bool ProcessGroup::Start(const ProcessSpec& spec) {
-  pid_t pid = -1;
-  const int err = Spawn(spec.argv, spec.log_file, &pid);
-  const char* program = spec.argv.empty() ? "" : spec.argv[0].c_str();
-  specs_.push_back(spec);
-  pids_.push_back(err == 0 ? pid : -1);
-  rc_.push_back(-1);
-  signal_.push_back(0);
-  restarted_.push_back(0);
-  done_.push_back(err != 0);
-  if (err != 0) {
-    std::fprintf(stderr, "ipas: cannot start %s (%s): %s\n", spec.name.c_str(), program,
-                 std::strerror(err));
-    return false;
-  }
-  return true;
-}
-
-bool ProcessGroup::Restart(std::size_t i) {
-  const ProcessSpec& s = specs_[i];
-  if (stopping_ || transport::ShutdownRequested() || signal_[i] == 0 || restarted_[i] >= s.restarts)
-    return false;
-  std::vector<std::string> argv = s.argv;
-  argv.insert(argv.end(), s.restart_args.begin(), s.restart_args.end());
-  pid_t pid = -1;
-  const int n = restarted_[i] + 1;
-  if (s.pass_restart_count) {
-    argv.push_back("--restart-count");
-    argv.push_back(std::to_string(n));
-  }
-  std::fprintf(stderr, "ipas: %s died (signal %d); restarting it (%d of %d)\n", s.name.c_str(),
-               signal_[i], n, s.restarts);
-  if (Spawn(argv, s.log_file, &pid) != 0) {
-    std::fprintf(stderr, "ipas: cannot restart %s\n", s.name.c_str());
-    return false;  // stays done: Reap does not look at it again
-  }
-  restarted_[i] = n;
-  pids_[i] = pid;
-  rc_[i] = -1;
-  signal_[i] = 0;
-  done_[i] = false;
-  return true;
-}
-
-bool ProcessGroup::Reap(std::size_t i, bool block) {
-  if (done_[i]) return true;
-  int st = 0;
-  const pid_t r = waitpid(pids_[i], &st, block ? 0 : WNOHANG);
-  if (r == pids_[i] || (r < 0 && errno == ECHILD)) {
-    done_[i] = true;
-    rc_[i] = r == pids_[i] && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    signal_[i] = r == pids_[i] && WIFSIGNALED(st) ? WTERMSIG(st) : 0;
-    if (!block && Restart(i)) return false;
-  }
-  return done_[i];
-}
-
-bool ProcessGroup::Running(std::size_t i) { return !Reap(i, false); }
-
-std::vector<int> ProcessGroup::WaitAll(std::chrono::duration<double> bound) {
-  // A SIGINT/SIGTERM to the launcher stops the children instead of orphaning them.
-  transport::InstallShutdownHandlers();
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(bound);
-  auto all_done = [&] {
-    bool all = true;
-    for (std::size_t i = 0; i < pids_.size(); ++i) all = Reap(i, false) && all;
-    return all;
-  };
-  while (!all_done() && Clock::now() < deadline && !transport::ShutdownRequested())
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  if (!all_done()) {
-    if (transport::ShutdownRequested())
-      std::fprintf(stderr, "ipas: interrupted: stopping the mission processes\n");
-    else
-      std::fprintf(stderr, "ipas: the mission processes did not finish within %.0f s: stopping "
-                           "them\n", bound.count());
-  }
-  KillAll();
-  return rc_;
-}
-
-void ProcessGroup::KillAll() {
-  stopping_ = true;
-  // The requested signal first (the processes delete their DDS participants and /dev/shm files),
-  // then SIGTERM, then SIGKILL, each with a bounded grace period.
-  for (int round = 0; round < 3; ++round) {
-    bool any = false;
-    for (std::size_t i = 0; i < pids_.size(); ++i) {
-      if (Reap(i, false)) continue;
-      any = true;
-      const int sig = round == 0 ? specs_[i].stop_signal : (round == 1 ? SIGTERM : SIGKILL);
-      kill(pids_[i], sig);
-    }
-    if (!any) return;
-    for (int k = 0; k < 300; ++k) {
-      bool all = true;
-      for (std::size_t i = 0; i < pids_.size(); ++i) all = Reap(i, false) && all;
-      if (all) return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  for (std::size_t i = 0; i < pids_.size(); ++i) Reap(i, true);
-}
-
-// ---------------------------------------------------------------------------------------------
 // Discovery
 
 int FreeUdpPort(const std::string& address) {
@@ -358,7 +258,7 @@ std::string LaunchResult::Failures() const {
   std::string s;
   for (std::size_t i = 0; i < rc.size(); ++i)
     if (rc[i] != 0)
-      s += "  " + names[i] + ": " + (rc[i] < 0 ? std::string("killed") : "exit " + std::to_string(rc[i])) + "\n";
+      s += "  " + names[i] + ": " + ExitText(rc[i]) + "\n";
   return s;
 }
 
@@ -399,6 +299,8 @@ void EnsureSecurityCredentials(const config::Scenario& sc) {
 LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& plan,
                                  MissionLaunch launch, std::chrono::duration<double> bound) {
   EnsureSecurityCredentials(sc);
+  // What /dev/shm held before: what the mission's processes add and leave is theirs.
+  const std::set<std::string> shm_before = transport::ShmEntries();
   ProcessGroup servers;  // stopped after the mission processes, by its destructor at the latest
   const std::string ds = StartDiscovery(sc, plan, &servers, launch.out_dir);
   if (!ds.empty()) launch.discovery_server = ds;
@@ -428,6 +330,7 @@ LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& pla
     res.restarts.push_back(i < group.specs().size() ? group.restarted(i) : 0);
   res.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   servers.KillAll();
+  RemoveLeftShm(shm_before, launch.domain);
   return res;
 }
 
@@ -436,11 +339,7 @@ int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const 
   const int domain = options.domain < 0 ? 0 : options.domain;
   // Only the resolved scenario the processes read: the record is the other host's.
   std::filesystem::create_directories(dir);
-  {
-    std::ofstream f(dir + "/scenario.yaml");
-    f << config::ScenarioToYaml(sc);
-    if (!f) throw std::runtime_error("cannot write " + dir + "/scenario.yaml");
-  }
+  util::WriteFileAtomically(dir + "/scenario.yaml", config::ScenarioToYaml(sc));
   std::printf("ipas launch --host %s %s: %s on DDS domain %d (%s discovery)\n", plan.host.c_str(),
               sc.name.c_str(), plan.Describe().c_str(), domain,
               sc.deployment.discovery == "server" ? "Discovery Server" : "multicast");
@@ -460,12 +359,15 @@ int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const 
       RunMissionProcesses(sc, plan, l, std::chrono::duration<double>(options.timeout_s));
   for (std::size_t i = 0; i < r.names.size(); ++i)
     std::printf("%s: %s\n", r.names[i].c_str(),
-                r.rc[i] == 0 ? "done (exit 0)"
-                             : (r.rc[i] < 0 ? "killed" : ("exit " + std::to_string(r.rc[i])).c_str()));
+                r.rc[i] == 0 ? "done (exit 0)" : ExitText(r.rc[i]).c_str());
   std::printf("host %s: %zu processes in %.2f s wall: %s\n", plan.host.c_str(), r.names.size(),
               r.wall_s, r.ok() ? "all done" : "FAILED");
-  if (!r.ok()) std::fprintf(stderr, "ipas: a mission process failed on host %s:\n%s",
-                            plan.host.c_str(), r.Failures().c_str());
+  if (!r.ok()) {
+    std::fprintf(stderr, "ipas: a mission process failed on host %s:\n%s", plan.host.c_str(),
+                 r.Failures().c_str());
+    if (const std::string disk = DiskSpaceNote(dir); !disk.empty())
+      std::fprintf(stderr, "ipas: %s\n", disk.c_str());
+  }
   return r.ok() ? 0 : 3;
 }
 
@@ -514,7 +416,7 @@ LaunchResult RunRecordHost(const config::Scenario& sc, const RecordHost& rh, con
                  sensor ? "a sensor agent ended early; the mission went on without it"
                         : "a mission process failed",
                  lr.names[i].c_str(),
-                 lr.rc[i] < 0 ? "killed" : ("exit " + std::to_string(lr.rc[i])).c_str(),
+                 ExitText(lr.rc[i]).c_str(),
                  dir.c_str(), file.c_str());
     // Its last error line says why.
     std::ifstream log(dir + "/logs/" + file + ".log");
@@ -523,6 +425,9 @@ LaunchResult RunRecordHost(const config::Scenario& sc, const RecordHost& rh, con
       if (line.find("] error: ") != std::string::npos) last_error = line.substr(line.find("] error: ") + 9);
     if (!last_error.empty()) std::fprintf(stderr, "  %s: %s\n", lr.names[i].c_str(), last_error.c_str());
   }
+  if (!lr.ok())
+    if (const std::string disk = DiskSpaceNote(dir); !disk.empty())
+      std::fprintf(stderr, "ipas: %s\n", disk.c_str());
   return lr;
 }
 

@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -28,12 +27,12 @@ nlohmann::json DroppedSamples(const nlohmann::json& actor, const nlohmann::json&
 }
 
 void PrintAndRecord(const config::Scenario& sc, const StaticProblem& problem,
-                    const IpastMissionResult& r, const std::string& dir, const char* engine,
+                    const IpastMissionResult& r, const char* engine,
                     bool quiet, record::RunRecord& rec, const nlohmann::json& time = {}) {
   const IpastOptions& o = sc.ipast;
   rec.Event({{"event", "mission_start"}, {"scenario", sc.name}, {"seed", sc.seed}, {"kind", "ipast"}});
   for (const auto& e : record::IpastEvents(r, o)) rec.Event(e);
-  record::WriteIpastTimeline(dir + "/timeline.csv", r, o.dt_kf);
+  rec.WriteFile("timeline.csv", record::IpastTimelineCsv(r, o.dt_kf));
   nlohmann::json summary = record::IpastSummary(sc, problem, r);
   summary["engine"] = engine;
   // Samples the processes refused (docs/PROTOCOL.md, Sample validation), only when there were any (so records compare).
@@ -44,7 +43,7 @@ void PrintAndRecord(const config::Scenario& sc, const StaticProblem& problem,
     summary["time_mode"] = "realtime";
     summary["realtime_factor"] = time.value("realtime_factor", 0.0);
   }
-  rec.WriteSummary(summary);
+  rec.Finish(summary);
   (void)quiet;
 }
 
@@ -93,17 +92,20 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
               o.waiting ? "wait" : "nowait", o.t_final, static_cast<unsigned long long>(sc.seed),
               o.n_s, rh.domain);
   const LaunchResult lr = RunRecordHost(sc, rh, dir);
-  if (!lr.MissionOk()) return 3;
+  if (!lr.MissionOk()) {
+    rec.MarkIncomplete("a mission process failed:\n" + lr.Failures());
+    return 3;
+  }
   const double wall_s = lr.wall_s;
   IpastMissionResult r;
-  const nlohmann::json actor_out = nlohmann::json::parse(std::ifstream(dir + "/actor.json"));
+  const nlohmann::json actor_out = record::ReadJsonFile(dir + "/actor.json");
   record::ActorOutcomeFromJson(actor_out, &r);
-  const nlohmann::json referee = nlohmann::json::parse(std::ifstream(dir + "/referee.json"));
+  const nlohmann::json referee = record::ReadJsonFile(dir + "/referee.json");
   record::RefereeFromJson(referee, &r);
   r.faults = sc.faults.inject;
   nlohmann::json extra = referee;
   extra["dropped"] = DroppedSamples(actor_out, referee);
-  PrintAndRecord(sc, problem, r, dir, "dist", quiet, rec, extra);
+  PrintAndRecord(sc, problem, r, "dist", quiet, rec, extra);
   const double ticks_s = referee.value("ticks_wall_s", 0.0);
   std::printf("distributed mission: %zu processes, %d ticks in %.2f s wall (%.0f us per tick "
               "overall; lockstep alone %.0f us per tick, median tick %.0f us, p90 %.0f us, "
@@ -114,6 +116,12 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
               referee.value("tick_wall_us_p90", 0.0), referee.value("tick_period_wall_us_median", 0.0),
               referee.value("tick_period_wall_us_p90", 0.0), actor_out.value("compute_wall_us_mean", 0.0),
               actor_out.value("compute_wall_us_median", 0.0));
+  if (actor_out.contains("checkpoint_wall_us_median"))
+    std::printf("actor checkpoints: %.0f us per tick mean, median %.0f us, p90 %.0f us (each "
+                "tick's journal line on the disk before the tick's outputs leave)\n",
+                actor_out.value("checkpoint_wall_us_mean", 0.0),
+                actor_out.value("checkpoint_wall_us_median", 0.0),
+                actor_out.value("checkpoint_wall_us_p90", 0.0));
   PrintOutcome(sc, r, dir, quiet);
   return r.outcome == "arrived" ? 0 : (r.outcome == "plan_fail" ? 3 : 1);
 }
@@ -136,7 +144,7 @@ int RunIpastScenario(const config::Scenario& sc, const std::string& dir, bool qu
               o.waiting ? "wait" : "nowait", o.t_final, static_cast<unsigned long long>(sc.seed));
   // The actor records the final path's variance at every tick (Fig. 6.27) as it goes.
   IpastMissionResult r = mission::RunInProcess(setup, o);
-  PrintAndRecord(sc, problem, r, dir, "inproc", quiet, rec);
+  PrintAndRecord(sc, problem, r, "inproc", quiet, rec);
   PrintOutcome(sc, r, dir, quiet);
   if (result) *result = r;
   return r.outcome == "arrived" ? 0 : (r.outcome == "plan_fail" ? 3 : 1);

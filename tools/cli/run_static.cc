@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "ipas/mission.h"
@@ -42,11 +41,11 @@ int RecordAndPrint(const config::Scenario& sc, const StaticProblem& problem,
   }
   nlohmann::json summary = record::StaticSummary(sc, problem, theta, result);
   summary["engine"] = engine;
-  rec.WriteSummary(summary);
   rec.Event({{"event", "mission_end"},
              {"converged", result.ipas.converged},
              {"iterations", result.ipas.iterations.size()},
              {"failure", result.ipas.failure}});
+  rec.Finish(summary);
   if (!result.ipas.failure.empty()) {
     std::fprintf(stderr, "ipas: mission failed: %s\n", result.ipas.failure.c_str());
     return 3;
@@ -86,15 +85,20 @@ int RunStaticDistributed(const config::Scenario& sc, const std::string& dir,
   PrintHeader(sc, problem,
               "dist: " + rh.plan.Describe() + " on DDS domain " + std::to_string(rh.domain));
   const LaunchResult lr = RunRecordHost(sc, rh, dir);
-  if (!lr.ok()) return 3;
+  if (!lr.ok()) {
+    rec.MarkIncomplete("a mission process failed:\n" + lr.Failures());
+    return 3;
+  }
   StaticMissionResult result;
-  record::StaticActorOutcomeFromJson(nlohmann::json::parse(std::ifstream(dir + "/actor.json")),
+  record::StaticActorOutcomeFromJson(record::ReadJsonFile(dir + "/actor.json"),
                                      &result.ipas, nullptr);
-  const nlohmann::json referee = nlohmann::json::parse(std::ifstream(dir + "/referee.json"));
+  const nlohmann::json referee = record::ReadJsonFile(dir + "/referee.json");
   record::StaticRefereeFromJson(referee, &result);
   if (result.scores.size() != result.ipas.iterations.size()) {
     std::fprintf(stderr, "ipas: the referee scored %zu plans of %zu\n", result.scores.size(),
                  result.ipas.iterations.size());
+    rec.MarkIncomplete("the referee scored " + std::to_string(result.scores.size()) + " plans of " +
+                       std::to_string(result.ipas.iterations.size()));
     return 3;
   }
   const int rc = RecordAndPrint(sc, problem, result, rec, "dist", dir, quiet);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "config/scenario.h"
 #include "plot_call.h"
 #include "run_ipast.h"
+#include "util/file_write.h"
 
 namespace ipas::cli {
 
@@ -76,7 +76,7 @@ int RunIpastStudy(const std::string& configs_dir, const std::string& out_dir, bo
   md << "\nchecks: illustrative ends with Var <= eps1 and J - J* <= 3 sqrt(eps1): "
      << (ill_ok ? "yes" : "NO") << "; doors waiting IPAST <= no-wait IPAST: "
      << (doors_ok ? "yes" : "NO") << "\n";
-  std::ofstream(out_dir + "/summary.md") << md.str();
+  util::WriteFileAtomically(out_dir + "/summary.md", md.str());
   std::printf("%s", md.str().c_str());
   std::printf("study: %s\n", out_dir.c_str());
   return ill_ok && doors_ok ? 0 : 1;

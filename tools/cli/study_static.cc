@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -19,6 +18,7 @@
 #include "ipas/mission.h"
 #include "ipas/options_check.h"
 #include "progress.h"
+#include "util/file_write.h"
 #include "util/rng.h"
 
 namespace ipas::study {
@@ -174,7 +174,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
 
   // fields.csv: one row per (method, field).
   {
-    std::ofstream f(o.out_dir + "/fields.csv");
+    std::ostringstream f;
     f << "method,n_p,n_s,rep,iterations,converged,measurements,estimated_cost,incurred_cost,"
          "true_optimal_cost,suboptimality_pct,variance,eps1\n";
     f.precision(10);
@@ -184,6 +184,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
           << (r.converged ? 1 : 0) << ',' << r.measurements << ',' << r.estimated_cost << ','
           << r.incurred_cost << ',' << r.true_optimal_cost << ',' << r.suboptimality_pct << ','
           << r.variance << ',' << r.eps1 << '\n';
+    util::WriteFileAtomically(o.out_dir + "/fields.csv", f.str());
   }
   // cells.csv: means per (method, N_P, N_S).
   struct Agg {
@@ -204,7 +205,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
       a.eps1 += r.eps1;
     }
   {
-    std::ofstream f(o.out_dir + "/cells.csv");
+    std::ostringstream f;
     f << "method,n_p,n_s,runs,mean_iterations,mean_measurements,mean_suboptimality_pct,"
          "max_suboptimality_pct,mean_variance,mean_eps1,converged_share\n";
     f.precision(8);
@@ -213,6 +214,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
         << a.it / a.runs << ',' << a.meas / a.runs << ',' << a.sub / a.runs << ',' << a.sub_max
         << ',' << a.var / a.runs << ',' << a.eps1 / a.runs << ',' << double(a.conv) / a.runs
         << '\n';
+    util::WriteFileAtomically(o.out_dir + "/cells.csv", f.str());
   }
 
   // The fidelity checks against Secs. 6.1.2-6.1.3 (docs/RESULTS.md), written as a markdown table.
@@ -292,7 +294,7 @@ int RunStaticStudy(const StaticStudyOptions& o) {
     if (tot) per_np << "| " << np << " | " << ok << " / " << tot << " | " << worst << "% |\n";
   }
   char buf[2048];
-  std::ofstream md(o.out_dir + "/checks.md");
+  std::ostringstream md;
   std::snprintf(buf, sizeof buf,
                 "| check | cells passing | result |\n|---|---|---|\n"
                 "| IPAS mean suboptimality <= 1%% (N_S >= 2) | %d / %d | worst %.3f%% at %s |\n"
@@ -314,9 +316,8 @@ int RunStaticStudy(const StaticStudyOptions& o) {
                 "\nfields: %zu x %d methods, cells: %zu, threads: %d, geometry %.2f s, total %.1f s\n",
                 cells.size() * o.reps, (int)methods.size() + 1, cells.size(), nt, t_geo, t_all);
   md << buf;
-  md.close();
-  std::ifstream back(o.out_dir + "/checks.md");
-  std::printf("%s", std::string(std::istreambuf_iterator<char>(back), {}).c_str());
+  util::WriteFileAtomically(o.out_dir + "/checks.md", md.str());
+  std::printf("%s", md.str().c_str());
   std::printf("wall_s: %.1f\n", t_all);
   return (c1_ok == c1_total && c2_ok == c2_total && c3_ok == c3_total) ? 0 : 1;
 }

@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <limits>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -21,6 +20,7 @@
 #include "planning/time_expanded.h"
 #include "plot_call.h"
 #include "progress.h"
+#include "util/file_write.h"
 #include "util/rng.h"
 
 #ifndef IPAS_SOURCE_DIR
@@ -211,7 +211,7 @@ std::string Pct(int k, int n) {
 }
 
 void WriteCsv(const std::string& path, const std::vector<Row>& rows) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "field,seed,n_p,alpha_w,alpha_m,c_lo,c_mean,dcdt_mean,grad_mean,falling_share,"
        "j_wait,j_dp,j_nowait,j_nowait_graph,j_strict,j_loose,"
        "arrival_wait,arrival_nowait,waits_wait,waits_strict,waits_loose,"
@@ -233,6 +233,7 @@ void WriteCsv(const std::string& path, const std::vector<Row>& rows) {
       << r.Subopt(r.j_nowait_graph) << ',' << (r.WaitingHelps() ? 1 : 0) << ',' << (r.ok ? 1 : 0)
       << '\n';
   }
+  util::WriteFileAtomically(path, f.str());
 }
 
 std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
@@ -406,7 +407,7 @@ int RunWaitingStudy(const WaitingStudyOptions& o) {
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   WriteCsv(o.out_dir + "/fields.csv", rows);
   const std::string md = Summary(o, grid, rows, nt, wall_s);
-  std::ofstream(o.out_dir + "/summary.md") << md;
+  util::WriteFileAtomically(o.out_dir + "/summary.md", md);
   std::printf("%s", md.c_str());
   int bad = 0;
   for (const Row& r : rows)
