@@ -58,12 +58,17 @@ std::string DiscoveryServerProgram() {
 void RemoveLeftShm(const std::set<std::string>& before, int domain) {
   const transport::ShmSweep sweep = transport::RemoveAbandonedShm(before, domain);
   if (!sweep.removed.empty())
-    std::fprintf(stderr, "ipas: removed %zu files the mission's killed processes left in /dev/shm\n",
+    std::fprintf(stderr, "ipas: removed %zu abandoned files (of killed processes) from /dev/shm\n",
                  sweep.removed.size());
-  if (!sweep.in_use.empty())
-    std::fprintf(stderr, "ipas: %zu shared-memory segments of domain %d are still in use by another "
-                 "process (%s, ...): left in /dev/shm\n", sweep.in_use.size(), domain,
-                 sweep.in_use.front().c_str());
+  // New segments in use are another mission's (they appeared meanwhile); ports of this domain
+  // in use mean another mission runs on the same domain.
+  std::vector<std::string> ports;
+  for (const std::string& g : sweep.in_use)
+    if (transport::IsDomainPort(g, domain)) ports.push_back(g);
+  if (!ports.empty())
+    std::fprintf(stderr, "ipas: note: %zu shared-memory ports of DDS domain %d are in use by "
+                 "another process (%s, ...; another mission on the same domain?): left in "
+                 "/dev/shm\n", ports.size(), domain, ports.front().c_str());
 }
 
 }  // namespace
