@@ -71,7 +71,11 @@ case "$case_name" in
     # The central invariant: every node its own process over Fast DDS gives the in-process
     # engine's record, bit for bit, for the same scenario and seed.
     domain="${IPAS_TEST_DOMAIN:-113}"
-    shm_before="$(ls /dev/shm 2>/dev/null | grep -c fastrtps || true)"
+    # The /dev/shm files the mission processes have open or mapped, watched while they run (other
+    # tests' missions may run meanwhile: only ours are judged).
+    SHM_WATCH_PATTERN="--scenario $tmp/" /usr/bin/python3 "$src/tests/cli/shm_check.py" watch "$tmp/shm_seen" &
+    watcher=$!
+    trap 'kill "$watcher" 2>/dev/null; rm -rf "$tmp"' EXIT
     for scen in ipast_illustrative ipast_doors ipas_illustrative ipas_parameter_rich; do
       "$ipas" run "$src/configs/$scen.yaml" --engine dist --domain "$domain" --out "$tmp/d_$scen" --no-plot --quiet > "$tmp/d_$scen.log" 2>&1 || { cat "$tmp/d_$scen.log"; fail "distributed $scen"; }
       "$ipas" run "$src/configs/$scen.yaml" --engine inproc --out "$tmp/i_$scen" --no-plot --quiet >/dev/null || fail "in-process $scen"
@@ -99,8 +103,9 @@ case "$case_name" in
     done
     sleep 0.5
     if pgrep -f "ipas_(field_sim|actor|sensor_agent) --scenario $tmp" >/dev/null; then fail "a mission process outlived the mission"; fi
-    shm_after="$(ls /dev/shm 2>/dev/null | grep -c fastrtps || true)"
-    [ "$shm_after" -le "$shm_before" ] || fail "shared-memory files left behind ($shm_before -> $shm_after)"
+    kill "$watcher"; wait "$watcher" 2>/dev/null
+    [ -s "$tmp/shm_seen" ] || fail "no shared-memory file of the missions was seen (is the watch broken?)"
+    /usr/bin/python3 "$src/tests/cli/shm_check.py" check "$tmp/shm_seen" || fail "shared-memory files left behind"
     ;;
   dist_modes)
     # Realtime mode (docs/PROTOCOL.md, Realtime) completes on its own, says so in the record, and

@@ -20,9 +20,20 @@ hosts=(a b c)
 tmp="$(mktemp -d)"
 launch_pids=()
 sniffer=""
+# The /dev/shm files the mission processes have open or mapped, watched while they run (/dev/shm
+# and /proc are shared by all namespaces; other tests' missions may run meanwhile: only ours are
+# judged at the end, tests/cli/shm_check.py).
+SHM_WATCH_PATTERN="--scenario $tmp/" "$py" "$src/tests/cli/shm_check.py" watch "$tmp/shm_seen" &
+watcher=$!
+shm_check() {
+  kill "$watcher" 2>/dev/null; wait "$watcher" 2>/dev/null
+  [ -s "$tmp/shm_seen" ] || fail "no shared-memory file of the mission was seen (is the watch broken?)"
+  "$py" "$src/tests/cli/shm_check.py" check "$tmp/shm_seen" || fail "shared-memory files left behind"
+}
 
 cleanup() {
   local pid ns
+  kill "$watcher" 2>/dev/null
   for pid in "${launch_pids[@]}" $sniffer; do kill -TERM "$pid" 2>/dev/null; done
   # A launcher stops its children (their signal, then SIGTERM, then SIGKILL, 3 s apart).
   for _ in $(seq 100); do
@@ -49,7 +60,6 @@ if [ "$variant" = local_server ]; then
   # `ipas run --engine dist` with deployment.discovery: server: every process here, clients of a
   # private discovery server on 127.0.0.1 at a free port. And `ipas launch` refusals.
   command -v fast-discovery-server >/dev/null || fail "fast-discovery-server (Debian fastdds-tools) is not installed"
-  ls /dev/shm > "$tmp/shm_before" 2>/dev/null
   scen="$tmp/ipast_ds.yaml"
   cp "$src/configs/ipast_illustrative.yaml" "$scen"
   printf 'deployment:\n  discovery: server\n  server: {host: a, address: 10.77.0.1, port: 11811}\n  hosts:\n    a: {processes: [field_sim, actor]}\n    b: {processes: [sensor 0, sensor 1]}\n' >> "$scen"
@@ -78,11 +88,7 @@ if [ "$variant" = local_server ]; then
   port="$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$tmp/d.log")"
   ! pgrep -f "fast-discovery-server -i 0 -l 127.0.0.1 -p $port\$" >/dev/null || fail "the discovery server outlived the run"
   ! pgrep -f "ipas_(field_sim|actor|sensor_agent) --scenario $tmp" >/dev/null || fail "a mission process outlived the mission"
-  ls /dev/shm > "$tmp/shm_after" 2>/dev/null
-  new="$(comm -13 <(sort "$tmp/shm_before") <(sort "$tmp/shm_after"))"
-  for f in $new; do
-    grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || fail "shared-memory file left behind: $f"
-  done
+  shm_check
   echo "ok: $variant"
   exit 0
 fi
@@ -92,9 +98,6 @@ ip netns add "${p}sw" 2>"$tmp/netns.err" ||
 if [ "$variant" = server ]; then
   command -v fast-discovery-server >/dev/null || fail "fast-discovery-server (Debian fastdds-tools) is not installed"
 fi
-
-# /dev/shm is shared by all namespaces: note what is there before.
-ls /dev/shm > "$tmp/shm_before" 2>/dev/null
 
 # --- the network ---------------------------------------------------------------------------
 net() { "$@" 2>"$tmp/net.err" || fail "network set-up: $* ($(cat "$tmp/net.err"))"; }
@@ -259,14 +262,5 @@ for h in "${hosts[@]}"; do
   left="$(ip netns pids "$p$h" 2>/dev/null)"
   [ -z "$left" ] || fail "processes left in namespace $h: $(ps -o pid=,args= -p $left | tr '\n' ';')"
 done
-ls /dev/shm > "$tmp/shm_after" 2>/dev/null
-new="$(comm -13 <(sort "$tmp/shm_before") <(sort "$tmp/shm_after"))"
-if [ -n "$new" ]; then
-  # Only files nobody maps any more are leftovers (another program's live files are not ours).
-  stale=""
-  for f in $new; do
-    grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || stale="$stale $f"
-  done
-  [ -z "$stale" ] || fail "shared-memory files left behind:$stale"
-fi
+shm_check
 echo "ok: netns_$variant"
