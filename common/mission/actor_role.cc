@@ -180,9 +180,9 @@ void ActorRole::RunTick() {
   done_ = step.done || k_ == m_.final_tick || clock_stopped_;
   done_msg_ = MakeTickDone(k_, step, done_);
   if (journal_) {
-    // The checkpoint of tick k, before anyone hears of the tick. The state file every
-    // kStateEvery ticks and at the end (a rewrite costs more than a lockstep tick); the journal
-    // line carries the tick's digest, so every tick is checked on a resume all the same.
+    // The checkpoint of tick k, on the disk before anyone hears of the tick. The state file
+    // every kStateEvery ticks and at the end (a rewrite costs more than a lockstep tick); the
+    // journal line carries the tick's digest, so every tick is checked on a resume all the same.
     const auto c0 = Clock::now();
     const ActorCheckpoint state = SnapshotActor(*core_->Node(), k_, step, ledger_);
     journal_->AppendTick({k_, changes_, given, CheckpointDigest(state)});
