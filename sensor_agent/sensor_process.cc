@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +17,7 @@
 #include "runtime/wire.h"
 #include "transport/reader.h"
 #include "transport/writer.h"
+#include "util/file_write.h"
 
 namespace ipas::sensor_agent {
 
@@ -127,9 +127,8 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
     out["skipped_ticks"] = role.skipped();
     out["presence_reports"] = role.presence_reports();
     out["dropped_samples"] = role.inbound().ToJson();
-    std::ofstream f(o.out);
-    f << out.dump() << '\n';
-    if (!f.flush()) return runtime::FailWith("cannot write " + o.out);
+    // Whole or not at all; a failure (a full disk) ends the process with exit 5, naming the file.
+    util::WriteFileAtomically(o.out, out.dump() + "\n");
   }
   // Leave only once the actor has the last report.
   ports.report_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));

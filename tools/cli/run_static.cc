@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "ipas/mission.h"
@@ -45,11 +44,11 @@ int RecordAndPrint(const config::Scenario& sc, const StaticProblem& problem,
   nlohmann::json summary = record::StaticSummary(sc, problem, theta, result);
   summary["engine"] = engine;
   if (!mission.empty()) summary["mission_id"] = mission;
-  rec.WriteSummary(summary);
   rec.Event({{"event", "mission_end"},
              {"converged", result.ipas.converged},
              {"iterations", result.ipas.iterations.size()},
              {"failure", result.ipas.failure}});
+  rec.Finish(summary);
   if (!result.ipas.failure.empty()) {
     std::fprintf(stderr, "ipas: mission failed: %s\n", result.ipas.failure.c_str());
     return 3;
@@ -90,16 +89,21 @@ int RunStaticDistributed(const config::Scenario& sc, const std::string& dir,
               "dist: " + rh.plan.Describe() + " on DDS domain " + std::to_string(rh.domain) +
                   ", mission " + rh.mission);
   const LaunchResult lr = RunRecordHost(sc, rh, dir);
-  if (!lr.ok()) return 3;
+  if (!lr.ok()) {
+    rec.MarkIncomplete("a mission process failed:\n" + lr.Failures());
+    return 3;
+  }
   StaticMissionResult result;
-  const nlohmann::json actor_out = nlohmann::json::parse(std::ifstream(dir + "/actor.json"));
+  const nlohmann::json actor_out = record::ReadJsonFile(dir + "/actor.json");
   record::StaticActorOutcomeFromJson(actor_out, &result.ipas, nullptr);
-  const nlohmann::json referee = nlohmann::json::parse(std::ifstream(dir + "/referee.json"));
+  const nlohmann::json referee = record::ReadJsonFile(dir + "/referee.json");
   if (!OutputsOfMission(rh.mission, actor_out, referee, dir)) return 3;
   record::StaticRefereeFromJson(referee, &result);
   if (result.scores.size() != result.ipas.iterations.size()) {
     std::fprintf(stderr, "ipas: the referee scored %zu plans of %zu\n", result.scores.size(),
                  result.ipas.iterations.size());
+    rec.MarkIncomplete("the referee scored " + std::to_string(result.scores.size()) + " plans of " +
+                       std::to_string(result.ipas.iterations.size()));
     return 3;
   }
   const int rc = RecordAndPrint(sc, problem, result, rec, "dist", dir, quiet, rh.mission);
