@@ -1,6 +1,8 @@
 #include "mission/inproc_engine.h"
 #include "run_ipast.h"
 
+#include <fstream>
+
 #include <unistd.h>
 
 #include <chrono>
