@@ -3,12 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <string>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "config/scenario_check.h"
 #include "config/yaml_reader.h"
+#include "runtime/cli_numbers.h"
 #include "transport/participant.h"
 #include "transport/shutdown.h"
 
@@ -28,21 +31,26 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
   std::string& log_level = cl->log_level;
   ProcessOptions& o = cl->o;
   app.add_option("--scenario", scenario, "Scenario YAML (kind: ipas or ipast)")->required();
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.domain, "DDS domain id")
+      ->check(IntegerIn(config::DeploymentRanges::domain));
   app.add_option("--out", o.out, "Output JSON");
-  app.add_option("--wait", o.wait_s, "Bound on every wait for a peer (s)");
+  app.add_option("--wait", o.wait_s, "Bound on every wait for a peer (s)")
+      ->check(NumberIn(CliRanges::wait_s));
   app.add_option("--discovery-server", discovery_server,
                  "ADDR:PORT of a Fast DDS Discovery Server (fast-discovery-server -i 0) to be a "
                  "client of, no multicast; overrides the scenario's deployment section");
-  if (takes_sensor_id) app.add_option("--id", o.sensor_id, "Sensor id, 0..N_S-1")->required();
+  if (takes_sensor_id)
+    app.add_option("--id", o.sensor_id, "Sensor id, 0..N_S-1")
+        ->required()
+        ->check(IntegerIn({0, std::numeric_limits<int>::max()}));
   app.add_option("--realtime", o.realtime_factor,
                  "Realtime mode with this factor (simulated s per wall s; IPAST); default lockstep")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn(CliRanges::realtime));
   if (std::string(name) == "ipas_field_sim")
     app.add_option("--start-delay", o.start_delay_s,
                    "Hold tick 0 this many seconds after every peer matched, so that monitors "
                    "discover the mission first (below --wait)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(NumberIn(CliRanges::start_delay_s));
   if (std::string(name) == "ipas_actor") {
     app.add_option("--checkpoint", o.checkpoint_dir,
                    "Keep a checkpoint (journal of every tick and the latest state) in DIR, so a "
@@ -53,7 +61,7 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
     app.add_option("--restart-count", o.restart_count,
                    "With --resume: this is the K-th restart (picks an RTPS participant id no "
                    "earlier incarnation had; default: counted from the journal)")
-        ->check(CLI::Range(1, 1000000));
+        ->check(IntegerIn(CliRanges::restart_count));
   }
   app.add_option("--log-level", log_level, "spdlog level")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));

@@ -21,12 +21,15 @@ ipas_add_test(ipas/ipas_test.cpp)
 ipas_add_test(ipas/baselines_test.cpp)
 ipas_add_test(config/scenario_test.cpp)
 ipas_add_test(config/options_check_test.cpp)
+ipas_add_test(config/scenario_input_test.cpp)
+ipas_add_test(config/scenario_limits_test.cpp)
 
 # The include rule of each common/ library (common/CMakeLists.txt).
 add_subdirectory(layering)
 
 # End-to-end tests of the ipas program.
-foreach(case validate_refuses run_reproducible study_quick plot_run ipast_run)
+foreach(case validate_refuses run_reproducible study_quick plot_run ipast_run scenario_paths
+             unrunnable bad_numbers out_exists)
   add_test(NAME cli.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ipas> ${PROJECT_SOURCE_DIR} ${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)

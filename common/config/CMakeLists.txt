@@ -3,6 +3,7 @@ add_library(ipas_config STATIC
   yaml_reader.cc
   scenario.cc
   scenario_check.cc
+  scenario_limits.cc
   scenario_problem.cc
   scenario_estimation.cc
   scenario_time_varying.cc

@@ -4,6 +4,8 @@
 #include "config/scenario.h"
 
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,6 +17,10 @@
 namespace ipas::config {
 
 namespace {
+void ThrowFirst(const util::OptionProblems& problems) {
+  if (!problems.empty()) throw ConfigError(problems.front().key + ": " + problems.front().message);
+}
+
 // The sections of the other kind are refused (kind: ipas has no ipast, time or dynamics).
 void RequireSectionsOfKind(const Section& root, bool time_varying) {
   if (time_varying && root.Has("ipas"))
@@ -25,6 +31,7 @@ void RequireSectionsOfKind(const Section& root, bool time_varying) {
 
 Scenario FromNode(const YAML::Node& root_node, const std::string& source) {
   if (!root_node || root_node.IsNull()) throw ConfigError(source + ": the scenario is empty");
+  RequireUniqueKeys(root_node, "");
   Section root(root_node, "");
   Scenario s = DefaultScenario();
   ParseProblem(root, s);
@@ -42,14 +49,12 @@ Scenario FromNode(const YAML::Node& root_node, const std::string& source) {
   s.ipast.lambda_0 = s.ipas.lambda_0;
   s.ipast.initial = s.ipas.initial;
   s.ipast.placement_seed = s.ipas.placement_seed;
+  ThrowFirst(CheckScenario(s));  // every key read: the sizes against each other too
   return s;
 }
 }  // namespace
 
-void RequireValidSoFar(const Scenario& s) {
-  const util::OptionProblems problems = CheckScenario(s);
-  if (!problems.empty()) throw ConfigError(problems.front().key + ": " + problems.front().message);
-}
+void RequireValidSoFar(const Scenario& s) { ThrowFirst(CheckScenarioKeys(s)); }
 
 Scenario DefaultScenario() {
   Scenario s;
@@ -111,7 +116,15 @@ std::string ScenarioToYaml(const Scenario& s) {
 StaticProblem MakeProblem(const Scenario& s) {
   field::Grid grid(s.n_r, s.lo, s.hi);
   field::BasisSet basis(s.basis, s.lo, s.hi);
-  return StaticProblem(grid, basis, s.StartVertex(), s.GoalVertex(), s.offset, s.basis.noise_std);
+  try {
+    return StaticProblem(grid, basis, s.StartVertex(), s.GoalVertex(), s.offset,
+                         s.basis.noise_std);
+  } catch (const std::invalid_argument& e) {
+    // The loader refuses more bases than grid points; wide overlapping bases show only here.
+    throw ConfigError(std::string("field: ") + e.what() +
+                      "; use fewer bases (field.n_p), a finer grid (grid.n_r) or narrower bases "
+                      "(field.theta_guess further above sensors.noise_std)");
+  }
 }
 
 field::DiscreteDynamics MakeDynamics(const Scenario& s, const StaticProblem& problem) {

@@ -104,6 +104,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source =
 // The resolved scenario (every default filled in) as YAML that ParseScenario reads back.
 std::string ScenarioToYaml(const Scenario& s);
 
+// Throws ConfigError ("field: ...") when the bases have no P_grid on the grid (wide bases that
+// are dependent in floating point; the loader already refuses more bases than grid points).
 StaticProblem MakeProblem(const Scenario& s);
 // (5.13)-(5.15) for kind: ipast: A^c from the basis, Q^c = q I, discretised at dt_kf.
 field::DiscreteDynamics MakeDynamics(const Scenario& s, const StaticProblem& problem);

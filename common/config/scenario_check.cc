@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/scenario_limits.h"
 #include "config/scenario_sections.h"
 #include "estimation/network_check.h"
 #include "field/basis_check.h"
@@ -267,7 +268,7 @@ util::OptionProblems CheckFaults(const Faults& f, int n_s, int final_tick, const
   return out;
 }
 
-util::OptionProblems CheckScenario(const Scenario& s) {
+util::OptionProblems CheckScenarioKeys(const Scenario& s) {
   OptionProblems out;
   CheckTopLevel(s, &out);
   const bool n_r_ok = !HasKey(out, "grid.n_r");
@@ -297,6 +298,12 @@ util::OptionProblems CheckScenario(const Scenario& s) {
   const KeyNamer security = util::Prefixed("security.");
   Add(CheckSecurity(s.security, security), security, &out);
   CheckFaultsSection(s, ipast_ok, n_s_ok, &out);
+  return out;
+}
+
+util::OptionProblems CheckScenario(const Scenario& s) {
+  OptionProblems out = CheckScenarioKeys(s);
+  CheckSizes(s, &out);
   return out;
 }
 

@@ -58,7 +58,8 @@ util::OptionProblems CheckFaults(const Faults& faults, int n_s, int final_tick,
 
 // Every problem of the scenario, each named by its YAML path, in the order of the YAML sections.
 // A check that needs another key's value (the truth's n_p, the start's n_r, the faults' ticks)
-// is skipped while that key has a problem.
+// is skipped while that key has a problem. Last, the sizes against each other (CheckSizes,
+// config/scenario_limits.h); what the machine allows is CheckMachine's, not this.
 util::OptionProblems CheckScenario(const Scenario& scenario);
 void RequireValid(const Scenario& scenario);
 

@@ -17,7 +17,11 @@
 
 namespace ipas::config {
 
-// Throws ConfigError("path: message") with the first problem of CheckScenario(s).
+// CheckScenario without CheckSizes: what a reader checks as it goes, while the keys not yet read
+// hold their defaults (which fit each other, but not every size read so far: a grid of 5 x 5
+// and the default N_P of 36). The sizes are checked once every key is read.
+util::OptionProblems CheckScenarioKeys(const Scenario& s);
+// Throws ConfigError("path: message") with the first problem of CheckScenarioKeys(s).
 void RequireValidSoFar(const Scenario& s);
 
 // scenario_problem.cc: name, kind, seed, workspace, grid, field, sensors, truth, start, goal.

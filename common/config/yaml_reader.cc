@@ -1,8 +1,12 @@
 #include "config/yaml_reader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 
 namespace ipas::config {
 
@@ -183,11 +187,50 @@ void Section::Finish() const {
   }
 }
 
+namespace {
+std::string Where(const YAML::Mark& a, const YAML::Mark& b) {
+  if (a.line == b.line)
+    return "line " + std::to_string(a.line + 1) + ", columns " + std::to_string(a.column + 1) +
+           " and " + std::to_string(b.column + 1);
+  return "lines " + std::to_string(a.line + 1) + " and " + std::to_string(b.line + 1);
+}
+
+std::string JoinPath(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+}  // namespace
+
+void RequireUniqueKeys(const YAML::Node& node, const std::string& path) {
+  if (!node) return;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      RequireUniqueKeys(node[i], path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node) {
+    // A key that is no plain scalar is refused by Section::Finish; its value is never read.
+    if (!kv.first.IsScalar()) continue;
+    const std::string& key = kv.first.Scalar();
+    const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+    if (!fresh)
+      throw ConfigError(JoinPath(path, key) + ": is given twice, at " +
+                        Where(it->second, kv.first.Mark()) + " (a key may appear once)");
+    RequireUniqueKeys(kv.second, JoinPath(path, key));
+  }
+}
+
 YAML::Node LoadYamlFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw ConfigError(file + ": is a directory, not a scenario file");
   std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open the file");
+  if (!in) throw ConfigError(file + ": cannot open the file (" + std::strerror(errno) + ")");
   try {
-    return YAML::Load(in);
+    YAML::Node node = YAML::Load(in);
+    if (in.bad()) throw ConfigError(file + ": cannot read the file (" + std::strerror(errno) + ")");
+    return node;
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                       ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);

@@ -66,7 +66,13 @@ class Section {
 // Shortest decimal form of x for messages (5, 0.1, 1e+12): util::FormatNumber.
 std::string FormatNumber(double x);
 
-// Parses a whole file (syntax errors carry the line and column).
+// Parses a whole file (syntax errors carry the line and column). A directory, a missing or an
+// unreadable file is refused naming the path (and the system's reason).
 YAML::Node LoadYamlFile(const std::string& file);
+
+// Refuses a mapping, at any depth under `node`, that holds a key twice (yaml-cpp keeps both
+// pairs and node[key] would silently give the first): the message names the key's YAML path
+// (`path` is node's own, "" at the top level) and the lines of both.
+void RequireUniqueKeys(const YAML::Node& node, const std::string& path);
 
 }  // namespace ipas::config

@@ -20,6 +20,8 @@ double PathQuadratic(const Eigen::MatrixXd& h, const std::vector<int>& path,
                      const Eigen::MatrixXd& m, VarianceMode mode);
 
 // P_grid = (H_grid^T R^-1 H_grid)^-1 with R = sigma^2 I: one measurement at every grid point.
+// Throws std::invalid_argument when H_grid^T H_grid is not positive definite (more columns than
+// rows, or columns dependent in floating point).
 Eigen::MatrixXd GridCovariance(const Eigen::MatrixXd& h_grid, double sigma);
 
 }  // namespace ipas::estimation

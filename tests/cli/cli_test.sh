@@ -137,6 +137,119 @@ case "$case_name" in
     sleep 0.5
     if pgrep -f "ipas_(field_sim|actor|sensor_agent) --scenario $tmp" >/dev/null; then fail "a mission process outlived the mission"; fi
     ;;
+  scenario_paths)
+    # A directory, a missing file or a path through a file is no scenario: exit 2 naming it.
+    for cmd in validate run; do
+      out="$("$ipas" $cmd "$tmp" 2>&1)"; rc=$?
+      [ "$rc" -eq 2 ] || fail "$cmd on a directory: exit $rc, expected 2"
+      [ "$out" = "ipas: error: $tmp: is a directory, not a scenario file" ] || fail "$cmd on a directory: $out"
+    done
+    out="$("$ipas" validate "$tmp/none.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "missing file: exit $rc"
+    [ "$out" = "ipas: error: $tmp/none.yaml: cannot open the file (No such file or directory)" ] || fail "missing file: $out"
+    printf 'name: x\n' > "$tmp/s.yaml"
+    out="$("$ipas" run "$tmp/s.yaml/x.yaml" --engine inproc 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "path through a file: exit $rc"
+    [ "$out" = "ipas: error: $tmp/s.yaml/x.yaml: cannot open the file (Not a directory)" ] || fail "path through a file: $out"
+    # A key given twice: refused with its path and both lines.
+    printf 'name: twice\nseed: 1\nseed: 2\n' > "$tmp/dup.yaml"
+    out="$("$ipas" validate "$tmp/dup.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "duplicate key: exit $rc"
+    [ "$out" = "ipas: error: seed: is given twice, at lines 2 and 3 (a key may appear once)" ] || fail "duplicate key: $out"
+    ;;
+  unrunnable)
+    # Sizes the program cannot run are refused before anything starts, with the key and the limit.
+    printf 'field: {n_p: 441}\n' > "$tmp/np.yaml"
+    out="$("$ipas" validate "$tmp/np.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "n_p 441: exit $rc ($out)"
+    case "$out" in "ipas: error: field.n_p: must be at most N_G = grid.n_r^2 (400)"*) ;; *) fail "n_p 441: $out" ;; esac
+    out="$("$ipas" run "$tmp/np.yaml" --engine inproc --out "$tmp/r" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "run n_p 441: exit $rc ($out)"
+    [ ! -e "$tmp/r" ] || fail "a refused scenario made a record"
+    printf 'sensors: {n_s: 100000}\n' > "$tmp/ns.yaml"
+    out="$("$ipas" validate "$tmp/ns.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "n_s 100000: exit $rc ($out)"
+    case "$out" in "ipas: error: sensors.n_s: must be at most 128"*) ;; *) fail "n_s 100000: $out" ;; esac
+    # 128 sensors, each its own process holding H (8 B x 10^6 x 10^4 = 80 GB): no machine has that.
+    printf 'grid: {n_r: 1000}\nfield: {n_p: 10000}\nsensors: {n_s: 128}\n' > "$tmp/mem.yaml"
+    out="$("$ipas" validate "$tmp/mem.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "memory: exit $rc ($out)"
+    case "$out" in "ipas: error: grid.n_r: the mission needs about "*" TB of memory in 130 processes, more than the "*" this machine has available; most of it: "*"the design matrix H"*) ;; *) fail "memory: $out" ;; esac
+    # Wide overlapping bases: only building the problem shows that P_grid does not exist.
+    printf 'field: {n_p: 225, theta_guess: 0.11}\n' > "$tmp/wide.yaml"
+    out="$("$ipas" validate "$tmp/wide.yaml" 2>&1)"; rc=$?
+    [ "$rc" -eq 2 ] || fail "wide bases: exit $rc ($out)"
+    case "$out" in "ipas: error: field: P_grid = (H^T R^-1 H)^-1 does not exist"*) ;; *) fail "wide bases: $out" ;; esac
+    out="$("$ipas" validate "$src/configs/ipas_illustrative.yaml")" || fail "illustrative refused"
+    case "$out" in "ok: "*"of memory distributed)") ;; *) fail "validate ok line: $out" ;; esac
+    ;;
+  bad_numbers)
+    # Every number on the command line is range-checked: exit 2 and a message naming the option.
+    # refused EXPECTED_OPTION ARGS...: the run must exit 2 and print "EXPECTED_OPTION: must be".
+    refused() {
+      local opt="$1"; shift
+      out="$(timeout 60 "$ipas" "$@" 2>&1)"; rc=$?
+      [ "$rc" -eq 2 ] || fail "$*: exit $rc, expected 2 ($out)"
+      printf '%s\n' "$out" | grep -q -- "^$opt: must be" || fail "$*: message does not name $opt: $out"
+    }
+    quick="--engine inproc --no-plot --quiet --out $tmp/never"
+    refused --seed run $quick --seed 1180591620717411303424
+    refused --seed run $quick --seed -4
+    refused --domain run $quick --domain 4294967296
+    refused --domain run $quick --domain 233
+    refused --realtime run $quick --realtime nan
+    refused --realtime run $quick --realtime 1e400
+    refused --start-delay run $quick --start-delay inf
+    three="$src/configs/deploy/ipast_illustrative_3hosts.yaml"
+    refused --timeout launch --host a "$three" --no-plot --out "$tmp/never" --timeout 1e400
+    refused --wait launch --host a "$three" --no-plot --out "$tmp/never" --timeout 2 --wait nan
+    refused --idle monitor --domain 0 --idle nan
+    refused --every monitor --domain 0 --every -5 --idle 0.1
+    refused --domain monitor --domain 99999999999999999999
+    study="study static --np 4 --ns 1 --reps 1 --no-progress --no-plot --out $tmp/never"
+    refused --seed $study --seed 99999999999999999999999
+    refused --threads $study --threads -3
+    refused --reps $study --reps 0
+    refused --lambda-1 $study --lambda-1 nan
+    refused --max-iterations $study --max-iterations 9999999999
+    refused --np study static --np 4,99999999999 --no-progress --no-plot --out "$tmp/never"
+    refused --ns study static --ns 1-x --no-progress --no-plot --out "$tmp/never"
+    refused --rounds compare "$src/configs/ipast_illustrative.yaml" --rounds abc --out "$tmp/never"
+    refused --radius compare "$src/configs/ipast_illustrative.yaml" --radius 0,1 --out "$tmp/never"
+    refused --fields study waiting --fields 0 --out "$tmp/never"
+    refused --depths bench planners --fields 0 --table61 --depths 4-99
+    [ ! -e "$tmp/never" ] || fail "a refused command made its output directory"
+    # The largest seed is a seed: the record says so (it was 2^63 - 1 before).
+    "$ipas" run --engine inproc --no-plot --quiet --out "$tmp/s" --seed 18446744073709551615 >/dev/null || fail "largest seed refused"
+    grep -q '^seed: 18446744073709551615$' "$tmp/s/scenario.yaml" || fail "seed not kept: $(grep '^seed' "$tmp/s/scenario.yaml")"
+    ;;
+  out_exists)
+    # A record directory is never written over unless --force; an empty one is fine.
+    run() { "$ipas" run --engine inproc --no-plot --quiet "$@" >/dev/null 2>"$tmp/err"; }
+    run --out "$tmp/a" || fail "first run"
+    sum="$(md5sum < "$tmp/a/summary.json")"
+    touch -d '2000-01-01' "$tmp/a/summary.json"
+    run --out "$tmp/a" --seed 2; rc=$?
+    [ "$rc" -eq 2 ] || fail "existing record: exit $rc, expected 2"
+    [ "$(cat "$tmp/err")" = "ipas: error: --out: '$tmp/a' exists and is not empty (it would be written over; give --force to write into it anyway, or another directory)" ] || fail "message: $(cat "$tmp/err")"
+    [ "$(md5sum < "$tmp/a/summary.json")" = "$sum" ] || fail "the refused run changed the record"
+    [ "$(stat -c %Y "$tmp/a/summary.json")" = "$(date -d 2000-01-01 +%s)" ] || fail "the refused run touched the record"
+    run --out "$tmp/a" --seed 2 --force || fail "--force refused: $(cat "$tmp/err")"
+    grep -q '^seed: 2$' "$tmp/a/scenario.yaml" || fail "--force did not write the new record"
+    mkdir "$tmp/empty"
+    run --out "$tmp/empty" || fail "an empty directory refused: $(cat "$tmp/err")"
+    [ -s "$tmp/empty/summary.json" ] || fail "no record in the empty directory"
+    touch "$tmp/file"
+    run --out "$tmp/file" --force; rc=$?
+    [ "$rc" -eq 2 ] || fail "--out a file: exit $rc"
+    grep -q "^ipas: error: --out: '$tmp/file' exists and is not a directory$" "$tmp/err" || fail "file message: $(cat "$tmp/err")"
+    # The studies and compare too.
+    "$ipas" study static --np 4 --ns 1 --reps 1 --no-progress --no-plot --out "$tmp/a" >/dev/null 2>"$tmp/err"; rc=$?
+    [ "$rc" -eq 2 ] || fail "study over a record: exit $rc"
+    grep -q -- "--out: '$tmp/a' exists and is not empty" "$tmp/err" || fail "study message: $(cat "$tmp/err")"
+    "$ipas" compare "$src/configs/ipast_illustrative.yaml" --no-plot --no-progress --out "$tmp/a" >/dev/null 2>"$tmp/err"; rc=$?
+    [ "$rc" -eq 2 ] || fail "compare over a record: exit $rc"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.h"
+#include "config/scenario_limits.h"
 #include "ipas/ipast.h"
 #include "ipas/options_check.h"
 #include "plot_call.h"
@@ -259,6 +260,11 @@ int RunCompare(const CompareOptions& o) {
                    g.c_str());
       return 2;
     }
+  // Every variant in process; the network modes' filters are the largest (ICF, complete graph).
+  config::Scenario largest = sc;
+  largest.ipast.network.mode = estimation::EstimationMode::kIcf;
+  largest.ipast.network.graph = estimation::GraphKind::kComplete;
+  config::RequireRunnableHere(largest, config::WholeMission(largest, true));
   std::filesystem::create_directories(o.out_dir);
   const StaticProblem problem = config::MakeProblem(sc);
   IpastSetup setup;

@@ -9,15 +9,22 @@
 
 #include "compare.h"
 #include "config/scenario.h"
+#include "config/scenario_check.h"
+#include "config/scenario_limits.h"
 #include "config/yaml_reader.h"
+#include "estimation/network_check.h"
+#include "field/basis_check.h"
+#include "ipas/options_check.h"
 #include "ipas/mission.h"
 #include "record/run_record.h"
 #include "launcher.h"
 #include "monitor.h"
+#include "out_dir.h"
 #include "planning_commands.h"
 #include "plot_call.h"
 #include "run_ipast.h"
 #include "run_static.h"
+#include "runtime/cli_numbers.h"
 #include "study_ipast.h"
 #include "study_static.h"
 
@@ -38,11 +45,17 @@ std::string UniqueDir(const std::string& base) {
   return d;
 }
 
-int Run(const std::string& scenario_file, const std::string& out, long long seed, bool plot,
-        const std::string& engine, const ipas::cli::DistOptions& dist) {
+using ipas::runtime::CliRanges;
+using ipas::runtime::IntegerIn;
+using ipas::runtime::NumberIn;
+using ipas::runtime::SeedValue;
+
+int Run(const std::string& scenario_file, const std::string& out, const CLI::Option& seed_opt,
+        std::uint64_t seed, bool plot, const std::string& engine,
+        const ipas::cli::DistOptions& dist) {
   ipas::config::Scenario sc = scenario_file.empty() ? ipas::config::DefaultScenario()
                                                     : ipas::config::LoadScenario(scenario_file);
-  if (seed >= 0) sc.seed = static_cast<std::uint64_t>(seed);
+  if (seed_opt.count() > 0) sc.seed = seed;
   if (engine == "inproc" && dist.realtime_factor > 0.0) {
     std::fprintf(stderr, "ipas: error: --realtime needs --engine dist\n");
     return kExitBadInput;
@@ -56,6 +69,7 @@ int Run(const std::string& scenario_file, const std::string& out, long long seed
     std::fprintf(stderr, "ipas: error: --start-delay needs --engine dist\n");
     return kExitBadInput;
   }
+  ipas::config::RequireRunnableHere(sc, ipas::config::WholeMission(sc, engine == "inproc"));
   const std::string dir =
       out.empty() ? UniqueDir("runs/" + ipas::record::MakeRunId(sc.name, sc.seed)) : out;
   int rc;
@@ -71,20 +85,26 @@ int Run(const std::string& scenario_file, const std::string& out, long long seed
   return rc;
 }
 
-std::vector<int> ParseList(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string tok;
-  while (std::getline(ss, tok, ',')) {
-    const auto dash = tok.find('-');
-    if (dash != std::string::npos && dash > 0) {
-      const int a = std::stoi(tok.substr(0, dash)), b = std::stoi(tok.substr(dash + 1));
-      for (int k = a; k <= b; ++k) out.push_back(k);
-    } else if (!tok.empty()) {
-      out.push_back(std::stoi(tok));
+// The whole mission on this machine (a deployment: its largest host's share) within what the
+// machine has; then the problem built, the one test of the bases on the grid.
+void ValidateHere(const ipas::config::Scenario& sc) {
+  using ipas::config::ProcessShare;
+  const ProcessShare whole = ipas::config::WholeMission(sc, false);
+  std::vector<ProcessShare> shares = {whole};
+  if (sc.deployment.present) {
+    shares.clear();
+    for (const ipas::config::DeploymentHost& h : sc.deployment.hosts) {
+      ProcessShare host = whole;
+      host.field_sim = h.field_sim;
+      host.actor = h.actor;
+      host.sensors = static_cast<int>(h.sensors.size());
+      host.discovery_server = whole.discovery_server && h.name == sc.deployment.server_host;
+      shares.push_back(host);
     }
   }
-  return out;
+  for (const ProcessShare& share : shares) ipas::config::RequireRunnableHere(sc, share);
+  const ipas::StaticProblem problem = ipas::config::MakeProblem(sc);
+  if (sc.kind == "ipast") ipas::config::MakeDynamics(sc, problem);
 }
 
 }  // namespace
@@ -98,18 +118,21 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string scenario, out;
-  long long seed = -1;
-  bool quiet = false, no_plot = false;
+  std::uint64_t seed = 0;
+  bool quiet = false, no_plot = false, force = false;
   CLI::App* run = app.add_subcommand(
       "run", "Run a mission (static IPAS or IPAST), distributed over Fast DDS by default, and "
              "write runs/<id>/ with figures");
   run->add_option("scenario", scenario,
                   "Scenario YAML (default: the built-in static IPAS example of Sec. 6.1.1)");
-  run->add_option("--out", out, "Record directory (default runs/<name>-<time>-s<seed>)");
-  run->add_option("--seed", seed,
-                  "Mission seed (measurement noise; IPAST also the field's process noise), "
-                  "overrides the scenario's")
-      ->check(CLI::NonNegativeNumber);
+  run->add_option("--out", out, "Record directory (default runs/<name>-<time>-s<seed>); an "
+                                "existing one that is not empty is refused unless --force");
+  run->add_flag("--force", force, "Write into an existing --out directory");
+  CLI::Option* seed_opt =
+      run->add_option("--seed", seed,
+                      "Mission seed (measurement noise; IPAST also the field's process noise), "
+                      "overrides the scenario's")
+          ->check(SeedValue());
   run->add_flag("--quiet", quiet, "No per-iteration or per-plan lines, no live progress line");
   run->add_flag("--no-plot", no_plot, "Do not draw figures");
   std::string engine = "dist";
@@ -120,24 +143,24 @@ int main(int argc, char** argv) {
   run->add_option("--domain", domain,
                   "DDS domain id for --engine dist (default: the scenario's deployment.domain, "
                   "else 1 + pid mod 100)")
-      ->check(CLI::Range(0, 232));
+      ->check(IntegerIn(ipas::config::DeploymentRanges::domain));
   double realtime = 0.0;
   run->add_option("--realtime", realtime,
                   "Realtime mode with this factor, simulated s per wall s (--engine dist; IPAST "
                   "with estimation.mode centralized, no actor restarts): ticks on a wall-clock "
                   "timer, nobody waits, not deterministic (default: lockstep)")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn(CliRanges::realtime));
   double start_delay = 0.0;
   run->add_option("--start-delay", start_delay,
                   "Hold tick 0 this many seconds once every process has matched, so that a "
                   "monitor (or any reader) joining the domain discovers the mission first "
                   "(--engine dist; below the processes' 20 s wait)")
-      ->check(CLI::Range(0.0, 19.0));
+      ->check(NumberIn(ipas::util::Range::Closed(0.0, 19.0)));
 
   std::string launch_host, launch_scenario, launch_out;
   int launch_domain = -1;
   double launch_timeout = 300.0, launch_wait = 0.0, launch_realtime = 0.0, launch_delay = 0.0;
-  bool launch_quiet = false, launch_no_plot = false;
+  bool launch_quiet = false, launch_no_plot = false, launch_force = false;
   CLI::App* launch = app.add_subcommand(
       "launch", "Start one deployment host's processes of a distributed mission (the "
                 "scenario's deployment section); the host with field_sim and actor writes the "
@@ -147,24 +170,26 @@ int main(int argc, char** argv) {
   launch->add_option("scenario", launch_scenario, "Scenario YAML with a deployment section")
       ->required();
   launch->add_option("--out", launch_out, "Record directory (default runs/<name>-<time>-s<seed>, "
-                                          "-<host> on hosts that do not assemble the record)");
+                                          "-<host> on hosts that do not assemble the record); "
+                                          "an existing one that is not empty needs --force");
+  launch->add_flag("--force", launch_force, "Write into an existing --out directory");
   launch->add_option("--domain", launch_domain, "DDS domain id (default deployment.domain, else 0)")
-      ->check(CLI::Range(0, 232));
+      ->check(IntegerIn(ipas::config::DeploymentRanges::domain));
   launch->add_option("--timeout", launch_timeout, "Bound on the whole mission (s, default 300); "
                                                   "stragglers are killed")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn(CliRanges::timeout_s));
   launch->add_option("--wait", launch_wait, "Each process's bound on a wait for a peer (s; default "
                                             "the processes' own, 20 s); hosts started further "
                                             "apart need more")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn(CliRanges::wait_s));
   launch->add_option("--realtime", launch_realtime,
                      "Realtime mode with this factor (IPAST with estimation.mode centralized, no "
                      "actor restarts; default: lockstep)")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn(CliRanges::realtime));
   launch->add_option("--start-delay", launch_delay,
                      "On the field simulator's host: hold tick 0 this many seconds once every "
                      "process has matched (below --wait)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NumberIn(CliRanges::start_delay_s));
   launch->add_flag("--quiet", launch_quiet, "No per-plan lines, no live progress line");
   launch->add_flag("--no-plot", launch_no_plot, "Do not draw figures");
 
@@ -177,33 +202,40 @@ int main(int argc, char** argv) {
       app.add_subcommand("study", "Run a study of the dissertation's chapter 6 (in process)");
   study->require_subcommand(1);
   ipas::study::StaticStudyOptions so;
-  bool quick = false, no_progress = false, study_no_plot = false;
+  bool quick = false, no_progress = false, study_no_plot = false, study_force = false;
   std::string np_list, ns_list;
   CLI::App* st = study->add_subcommand(
       "static", "Secs. 6.1.2-6.1.3: IPAS vs frame potential, greedy MMSE, random (and, with "
                 "--with-mi, mutual information)");
   st->add_flag("--quick", quick, "A subset (N_P 9,36,81; N_S 1,2,5,10,30,60; 20 fields)");
   st->add_option("--reps", so.reps, "Random fields per (N_P, N_S) cell (default 100)")
-      ->check(CLI::PositiveNumber);
-  st->add_option("--np", np_list, "N_P values, e.g. 4,9,16 (perfect squares)");
-  st->add_option("--ns", ns_list, "N_S values, e.g. 1-90 or 1,2,5");
-  st->add_option("--seed", so.seed, "Study seed (default 2024)");
+      ->check(IntegerIn(CliRanges::reps));
+  st->add_option("--np", np_list, "N_P values, e.g. 4,9,16 (perfect squares)")
+      ->check(ipas::runtime::IntegerListIn(ipas::field::BasisOptionRanges::n_p, 1000));
+  st->add_option("--ns", ns_list, "N_S values, e.g. 1-90 or 1,2,5")
+      ->check(ipas::runtime::IntegerListIn(ipas::IpasOptionRanges::n_s, 1000));
+  st->add_option("--seed", so.seed, "Study seed (default 2024)")->check(SeedValue());
   st->add_option("--lambda-1", so.lambda_1,
                  "Stop-threshold constant lambda_1 (default 5; Fig. 6.5: 1.2)")
-      ->check(CLI::Range(1.0, 1e6));
+      ->check(NumberIn(ipas::util::Range::Closed(1.0, 1e6)));
   st->add_option("--max-iterations", so.max_iterations, "IPAS iteration cap (default 30)")
-      ->check(CLI::Range(1, 100000));
-  st->add_option("--threads", so.threads, "Worker threads (default 0: every core)");
-  st->add_option("--out", so.out_dir, "Output directory (default runs/study-static-<time>)");
+      ->check(IntegerIn(ipas::IpasOptionRanges::max_iterations));
+  st->add_option("--threads", so.threads, "Worker threads (default 0: every core)")
+      ->check(IntegerIn(CliRanges::threads));
+  st->add_option("--out", so.out_dir, "Output directory (default runs/study-static-<time>); an "
+                                      "existing one that is not empty needs --force");
+  st->add_flag("--force", study_force, "Write into an existing --out directory");
   st->add_flag("--with-mi", so.with_mutual_info, "Add the lazy-greedy mutual-information baseline");
   st->add_flag("--no-progress", no_progress, "No progress bar");
   st->add_flag("--no-plot", study_no_plot, "Do not draw figures");
 
   std::string ipast_out;
-  bool ipast_no_plot = false;
+  bool ipast_no_plot = false, ipast_force = false;
   CLI::App* sti = study->add_subcommand(
       "ipast", "Sec. 6.4: the illustrative run, the long-horizon set, Table 6.2 (doors)");
-  sti->add_option("--out", ipast_out, "Output directory (default runs/study-ipast-<time>)");
+  sti->add_option("--out", ipast_out, "Output directory (default runs/study-ipast-<time>); an "
+                                     "existing one that is not empty needs --force");
+  sti->add_flag("--force", ipast_force, "Write into an existing --out directory");
   sti->add_flag("--no-plot", ipast_no_plot, "Do not draw figures");
 
   int mon_domain = 0, mon_every = 100;
@@ -212,11 +244,15 @@ int main(int argc, char** argv) {
       "monitor", "Live, read-only view of a mission on a DDS domain: plans, progress and the stop "
                  "tick (exit 0 there). A lockstep mission can be over before a monitor discovers "
                  "it: start it with run --start-delay");
-  mon->add_option("--domain", mon_domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
+  mon->add_option("--domain", mon_domain, "DDS domain id")
+      ->required()
+      ->check(IntegerIn(ipas::config::DeploymentRanges::domain));
   mon->add_option("--idle", mon_idle,
-                  "Give up (exit 1) after this many seconds without traffic (default 30)");
+                  "Give up (exit 1) after this many seconds without traffic (default 30)")
+      ->check(NumberIn(CliRanges::idle_s));
   mon->add_option("--every", mon_every,
-                  "Print a progress line every N ticks (default 100; 0: never)");
+                  "Print a progress line every N ticks (default 100; 0: never)")
+      ->check(IntegerIn(CliRanges::every));
   std::string mon_security;
   mon->add_option("--security", mon_security,
                   "DDS-Security credentials directory (tools/make_security DIR): join a secured "
@@ -224,14 +260,18 @@ int main(int argc, char** argv) {
 
   ipas::cli::CompareOptions cmp;
   std::string cmp_rounds, cmp_radii, cmp_graphs;
-  bool cmp_no_plot = false, cmp_no_progress = false;
+  bool cmp_no_plot = false, cmp_no_progress = false, cmp_force = false;
   CLI::App* compare = app.add_subcommand(
       "compare", "IPAST under every estimation mode (centralized, local, ICF, KCF), sweeping L "
                  "and the disk radius (in-process engine)");
   compare->add_option("scenario", cmp.scenario_file, "Scenario YAML (kind: ipast)")->required();
-  compare->add_option("--out", cmp.out_dir, "Output directory (default runs/compare-<name>-<time>)");
-  compare->add_option("--rounds", cmp_rounds, "ICF rounds L to sweep, e.g. 1,2,5,20");
-  compare->add_option("--radius", cmp_radii, "Disk radii to sweep (workspace units), e.g. 0.5,1,2");
+  compare->add_option("--out", cmp.out_dir, "Output directory (default runs/compare-<name>-<time>); "
+                                            "an existing one that is not empty needs --force");
+  compare->add_flag("--force", cmp_force, "Write into an existing --out directory");
+  compare->add_option("--rounds", cmp_rounds, "ICF rounds L to sweep, e.g. 1,2,5,20")
+      ->check(ipas::runtime::IntegerListIn(ipas::estimation::NetworkOptionRanges::rounds, 1000));
+  compare->add_option("--radius", cmp_radii, "Disk radii to sweep (workspace units), e.g. 0.5,1,2")
+      ->check(ipas::runtime::NumberListIn(ipas::estimation::NetworkOptionRanges::radius));
   compare->add_option("--graphs", cmp_graphs, "Graphs, e.g. complete,ring,disk (default the "
                                               "scenario's; disk when --radius is given)");
   compare->add_flag("--no-plot", cmp_no_plot, "Do not draw figures");
@@ -257,11 +297,19 @@ int main(int argc, char** argv) {
       dist.quiet = quiet;
       dist.realtime_factor = realtime;
       dist.start_delay_s = start_delay;
-      return Run(scenario, out, seed, !no_plot, engine, dist);
+      ipas::cli::RequireFreshOut(out, force);
+      return Run(scenario, out, *seed_opt, seed, !no_plot, engine, dist);
     }
     if (*launch) {
+      ipas::cli::RequireFreshOut(launch_out, launch_force);
       const ipas::config::Scenario sc = ipas::config::LoadScenario(launch_scenario);
       const ipas::cli::HostPlan plan = ipas::cli::HostProcesses(sc, launch_host);
+      ipas::config::ProcessShare share = ipas::config::WholeMission(sc, false);
+      share.field_sim = plan.field_sim;
+      share.actor = plan.actor;
+      share.sensors = static_cast<int>(plan.sensors.size());
+      share.discovery_server = share.discovery_server && launch_host == sc.deployment.server_host;
+      ipas::config::RequireRunnableHere(sc, share);
       ipas::cli::DistOptions dist;
       dist.domain = launch_domain >= 0 ? launch_domain
                                        : (sc.deployment.domain >= 0 ? sc.deployment.domain : 0);
@@ -297,9 +345,15 @@ int main(int argc, char** argv) {
           if (!tok.empty()) parts.push_back(tok);
         return parts;
       };
-      for (const std::string& t : split(cmp_rounds)) cmp.rounds.push_back(std::stoi(t));
-      for (const std::string& t : split(cmp_radii)) cmp.radii.push_back(std::stod(t));
+      std::string why;  // the lists passed their validators
+      if (!cmp_rounds.empty())
+        ipas::runtime::ParseIntegerList(cmp_rounds, ipas::estimation::NetworkOptionRanges::rounds,
+                                        1000, &cmp.rounds, &why);
+      if (!cmp_radii.empty())
+        ipas::runtime::ParseNumberList(cmp_radii, ipas::estimation::NetworkOptionRanges::radius,
+                                       &cmp.radii, &why);
       cmp.graphs = split(cmp_graphs);
+      ipas::cli::RequireFreshOut(cmp.out_dir, cmp_force);
       cmp.plot = !cmp_no_plot;
       cmp.progress = !cmp_no_progress;
       if (cmp.out_dir.empty()) {
@@ -310,11 +364,16 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       const ipas::config::Scenario sc = ipas::config::LoadScenario(vfile);
-      std::printf("ok: %s (%s: N_G=%d, N_P=%d, N_S=%d)\n", vfile.c_str(), sc.name.c_str(),
-                  sc.n_r * sc.n_r, sc.basis.n_p, sc.ipas.n_s);
+      ValidateHere(sc);
+      const double bytes =
+          ipas::config::EstimateMemory(sc, ipas::config::WholeMission(sc, false)).total;
+      std::printf("ok: %s (%s: N_G=%d, N_P=%d, N_S=%d; about %s of memory distributed)\n",
+                  vfile.c_str(), sc.name.c_str(), sc.n_r * sc.n_r, sc.basis.n_p, sc.ipas.n_s,
+                  ipas::config::FormatBytes(bytes).c_str());
       return kExitOk;
     }
     if (*sti) {
+      ipas::cli::RequireFreshOut(ipast_out, ipast_force);
       if (ipast_out.empty()) ipast_out = UniqueDir("runs/" + ipas::record::MakeRunId("study-ipast", 0));
       return ipas::cli::RunIpastStudy(std::string(IPAS_SOURCE_DIR) + "/configs", ipast_out,
                                       !ipast_no_plot);
@@ -325,20 +384,21 @@ int main(int argc, char** argv) {
         so.n_s = {1, 2, 5, 10, 30, 60};
         so.reps = std::min(so.reps, 20);
       }
-      if (!np_list.empty()) so.n_p = ParseList(np_list);
-      if (!ns_list.empty()) so.n_s = ParseList(ns_list);
+      std::string why;  // the lists passed their validators
+      if (!np_list.empty())
+        ipas::runtime::ParseIntegerList(np_list, ipas::field::BasisOptionRanges::n_p, 1000,
+                                        &so.n_p, &why);
+      if (!ns_list.empty())
+        ipas::runtime::ParseIntegerList(ns_list, ipas::IpasOptionRanges::n_s, 1000, &so.n_s,
+                                        &why);
       for (int np : so.n_p) {
         const int side = static_cast<int>(std::lround(std::sqrt(double(np))));
-        if (np < 4 || side * side != np) {
+        if (side * side != np) {
           std::fprintf(stderr, "ipas: error: --np: %d is not a perfect square >= 4\n", np);
           return kExitBadInput;
         }
       }
-      for (int s : so.n_s)
-        if (s < 1) {
-          std::fprintf(stderr, "ipas: error: --ns: N_S must be >= 1, got %d\n", s);
-          return kExitBadInput;
-        }
+      ipas::cli::RequireFreshOut(so.out_dir, study_force);
       so.progress = !no_progress;
       if (so.out_dir.empty())
         so.out_dir = UniqueDir("runs/" + ipas::record::MakeRunId("study-static", so.seed));

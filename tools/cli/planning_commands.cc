@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "bench_planners.h"
+#include "out_dir.h"
+#include "runtime/cli_numbers.h"
 #include "study_waiting.h"
 
 namespace ipas::cli {
@@ -19,13 +21,14 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kQuickFields = 100;
+constexpr util::IntRange kDepths{1, 9};  // Table 6.1's D
 
 struct State {
   CLI::App* waiting = nullptr;
   CLI::App* planners = nullptr;
   study::WaitingStudyOptions study;
   CLI::Option* study_fields = nullptr;
-  bool quick = false, no_progress = false, no_plot = false;
+  bool quick = false, no_progress = false, no_plot = false, force = false;
   study::BenchPlannersOptions bench;
   bool table61 = false;
   std::string depths = "4-7";
@@ -52,37 +55,11 @@ std::string UniqueDir(const std::string& base) {
   return d;
 }
 
-// "4-7" or "4,5,7"; false on anything else.
-bool ParseDepths(const std::string& text, std::vector<int>* out) {
-  out->clear();
-  std::stringstream ss(text);
-  std::string tok;
-  try {
-    while (std::getline(ss, tok, ',')) {
-      const auto dash = tok.find('-');
-      std::size_t used = 0;
-      if (dash != std::string::npos && dash > 0) {
-        const int a = std::stoi(tok.substr(0, dash), &used);
-        if (used != dash) return false;
-        const std::string rest = tok.substr(dash + 1);
-        const int b = std::stoi(rest, &used);
-        if (used != rest.size() || b < a) return false;
-        for (int k = a; k <= b; ++k) out->push_back(k);
-      } else {
-        const int a = std::stoi(tok, &used);
-        if (used != tok.size()) return false;
-        out->push_back(a);
-      }
-    }
-  } catch (const std::exception&) {
-    return false;
-  }
-  return !out->empty();
-}
-
 }  // namespace
 
 void RegisterPlanningCommands(CLI::App& study, CLI::App& bench) {
+  using runtime::CliRanges;
+  using runtime::IntegerIn;
   State& s = Cli();
   s.waiting = study.add_subcommand(
       "waiting",
@@ -90,13 +67,16 @@ void RegisterPlanningCommands(CLI::App& study, CLI::App& bench) {
       "random moving-peaks fields");
   s.study_fields =
       s.waiting->add_option("--fields", s.study.fields, "Number of random fields (default 2000)")
-          ->check(CLI::PositiveNumber);
+          ->check(IntegerIn({1, CliRanges::fields.hi}));
   s.waiting->add_flag("--quick", s.quick, "100 fields (unless --fields is given)");
-  s.waiting->add_option("--seed", s.study.seed, "Study seed (every field derives its own)");
+  s.waiting->add_option("--seed", s.study.seed, "Study seed (every field derives its own)")
+      ->check(runtime::SeedValue());
   s.waiting->add_option("--threads", s.study.threads, "Worker threads (default 2; 0: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(IntegerIn(CliRanges::threads));
   s.waiting->add_option("--out", s.study.out_dir,
-                        "Output directory (default runs/study-waiting-<UTC time>)");
+                        "Output directory (default runs/study-waiting-<UTC time>); an existing "
+                        "one that is not empty needs --force");
+  s.waiting->add_flag("--force", s.force, "Write into an existing --out directory");
   s.waiting->add_flag("--no-progress", s.no_progress, "No progress bar");
   s.waiting->add_flag("--no-plot", s.no_plot, "Do not draw figures");
 
@@ -106,12 +86,13 @@ void RegisterPlanningCommands(CLI::App& study, CLI::App& bench) {
       "evaluation included; --table61 adds Table 6.1 (uniform vs multiresolution)");
   s.planners
       ->add_option("--fields", s.bench.fields, "Number of random fields (default 200; 0: none)")
-      ->check(CLI::NonNegativeNumber);
-  s.planners->add_option("--seed", s.bench.seed, "Field seed");
+      ->check(IntegerIn(CliRanges::fields));
+  s.planners->add_option("--seed", s.bench.seed, "Field seed")->check(runtime::SeedValue());
   s.planners->add_option("--out", s.bench.csv, "Write per-field, per-planner timings to this CSV");
   s.planners->add_flag("--table61", s.table61,
                        "Also run Table 6.1: three peaks, the centre one fading, D = --depths");
-  s.planners->add_option("--depths", s.depths, "Table 6.1 depths D, e.g. 4-7 or 4,5 (default 4-7)");
+  s.planners->add_option("--depths", s.depths, "Table 6.1 depths D, e.g. 4-7 or 4,5 (default 4-7)")
+      ->check(runtime::IntegerListIn(kDepths, 9));
   s.planners->add_option("--table61-out", s.table61_csv, "Write the Table 6.1 rows to this CSV");
 }
 
@@ -122,22 +103,18 @@ int RunPlanningCommands() {
     if (s.quick && s.study_fields->count() == 0) o.fields = kQuickFields;
     o.progress = !s.no_progress;
     o.plot = !s.no_plot;
+    RequireFreshOut(o.out_dir, s.force);
     if (o.out_dir.empty()) o.out_dir = UniqueDir("runs/study-waiting-" + UtcStamp());
     return study::RunWaitingStudy(o);
   }
   if (s.planners != nullptr && s.planners->parsed()) {
     study::Table61Options t;
     if (s.table61) {
-      if (!ParseDepths(s.depths, &t.depths)) {
-        std::fprintf(stderr, "ipas: error: --depths: expected a list like 4-7 or 4,5, got '%s'\n",
-                     s.depths.c_str());
+      std::string why;
+      if (!runtime::ParseIntegerList(s.depths, kDepths, 9, &t.depths, &why)) {
+        std::fprintf(stderr, "ipas: error: --depths: %s\n", why.c_str());
         return kExitBadInput;
       }
-      for (int d : t.depths)
-        if (d < 1 || d > 9) {
-          std::fprintf(stderr, "ipas: error: --depths: D must be in [1, 9], got %d\n", d);
-          return kExitBadInput;
-        }
       t.csv = s.table61_csv;
     }
     int rc = 0;
