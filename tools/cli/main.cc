@@ -85,8 +85,9 @@ int Run(const std::string& scenario_file, const std::string& out, const CLI::Opt
   return rc;
 }
 
-// The whole mission on this machine (a deployment: its largest host's share) within what the
-// machine has; then the problem built, the one test of the bases on the grid.
+// The whole mission on this machine (with a deployment: each host's share, as `ipas launch`
+// checks it) within what the machine has; then the problem built, the one test of the bases on
+// the grid that only building shows (wide bases dependent in floating point).
 void ValidateHere(const ipas::config::Scenario& sc) {
   using ipas::config::ProcessShare;
   const ProcessShare whole = ipas::config::WholeMission(sc, false);
