@@ -12,18 +12,10 @@
 
 #include "config/scenario.h"
 #include "config/yaml_reader.h"
+#include "refusal.h"
 
 namespace ipas::config {
 namespace {
-
-std::string Refusal(const std::string& yaml) {
-  try {
-    ParseScenario(yaml, "bad.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
 
 std::string LoadRefusal(const std::string& file) {
   try {

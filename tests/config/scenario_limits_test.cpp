@@ -12,21 +12,13 @@
 
 #include "config/scenario.h"
 #include "config/yaml_reader.h"
+#include "refusal.h"
 #include "field/basis.h"
 #include "field/grid.h"
 #include "ipas/problem.h"
 
 namespace ipas::config {
 namespace {
-
-std::string Refusal(const std::string& yaml) {
-  try {
-    ParseScenario(yaml, "bad.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
 
 TEST(ScenarioLimits, SizesThatCannotRunAreRefusedWithThePathAndTheLimit) {
   // More bases than grid vertices: H^T H is singular (the program aborted in GridCovariance).

@@ -8,18 +8,10 @@
 #include <string>
 
 #include "config/yaml_reader.h"
+#include "refusal.h"
 
 namespace ipas::config {
 namespace {
-
-std::string Refusal(const std::string& yaml) {
-  try {
-    ParseScenario(yaml, "bad.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
 
 TEST(Scenario, TheShippedScenariosLoad) {
   for (const char* f : {"ipas_illustrative.yaml", "ipas_parameter_rich.yaml"}) {
