@@ -10,12 +10,6 @@
 namespace ipas::config {
 
 namespace {
-std::string Show(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a mapping";
-  return "null";
-}
 
 // One entry of a host's process list into host; refused at its place in the list when it is no
 // process of the mission or one already listed (where: process -> host).

@@ -10,15 +10,12 @@
 
 namespace ipas::config {
 
-namespace {
 std::string Show(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "null";
 }
-
-}  // namespace
 
 std::string FormatNumber(double x) { return util::FormatNumber(x); }
 

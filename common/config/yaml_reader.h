@@ -65,6 +65,8 @@ class Section {
 
 // Shortest decimal form of x for messages (5, 0.1, 1e+12): util::FormatNumber.
 std::string FormatNumber(double x);
+// A node as an error message shows it: 'scalar', a list, a mapping, null.
+std::string Show(const YAML::Node& n);
 
 // Parses a whole file (syntax errors carry the line and column). A directory, a missing or an
 // unreadable file is refused naming the path (and the system's reason).

@@ -79,7 +79,6 @@ std::optional<Progress> SensorRole::TakeTickDone() {
   for (const SensorCommand& c : done_.commands) commanded_ = commanded_ || c.sensor_id == id_;
   was_dropped_ = dropped_;
   dropped_ = std::find(done_.dropped.begin(), done_.dropped.end(), id_) != done_.dropped.end();
-  expect_revised_ = commanded_ || was_dropped_;
   phase_ = Phase::kApply;
   if (filter_) {
     // Tick k-1's network step: predict, this sensor's measurement (none if the tick-done
@@ -121,7 +120,7 @@ std::optional<Progress> SensorRole::TakeTruth() {
   std::optional<TruthSample> t;
   while ((t = ports_.TakeTruth()) &&
          !(in_.Admit(ValidateTruth(*t, id_, in_.Window(0, m_.final_tick))) && t->tick == k_ &&
-           t->revised == expect_revised_)) {
+           t->revised == (commanded_ || was_dropped_))) {
   }
   if (!t) return Progress::Waiting({Input::kTruth, k_, options_.wait_s, Peer::kField});
   Report(k_, t->c);

@@ -67,9 +67,9 @@ class SensorRole {
   Phase phase_;
   int k_ = 0;
   bool commanded_ = false;
-  // Whether the latest tick-done, and the one before it, dropped this sensor; whether tick k's
-  // sample is a revised one.
-  bool dropped_ = false, was_dropped_ = false, expect_revised_ = false;
+  // Whether the latest tick-done, and the one before it, dropped this sensor (tick k's sample is
+  // a revised one when commanded_ or was_dropped_).
+  bool dropped_ = false, was_dropped_ = false;
   int presence_reports_ = 0;
   TickDone done_;  // the tick-done being applied
   SensorReport last_report_;
