@@ -39,9 +39,12 @@ class Ports final : public runtime::Logged<mission::FieldPorts>, public runtime:
         plan_r(part, tr::kPlanTopic, tr::kStreamReaderProfile),
         dt_kf_(dt_kf),
         factor_(factor) {
+    // Lockstep: TRANSIENT_LOCAL, so that a restarted sensor (a late joiner) is given the sample
+    // of the tick it resumes at.
     for (int id = 0; id < n_s; ++id)
       truth_w.push_back(std::make_unique<tr::Writer<msg::TruthSample>>(
-          part, tr::TruthSampleTopic(id), tr::kStreamWriterProfile));
+          part, tr::TruthSampleTopic(id),
+          realtime ? tr::kStreamWriterProfile : tr::kDurableWriterProfile));
   }
 
   std::optional<mission::TickDone> TakeTickDone() override {
@@ -154,7 +157,6 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
   spdlog::info("ticks 0..{} in {:.3f} s wall", role.last_tick(), ports.ticks_wall_s);
-  for (int id = 0; id < m.n_s; ++id) spdlog::info("DEBUG truth writer {} matched {}", id, ports.truth_w[id]->matched());
   ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   if (role.inbound().counter().total() > 0)
     spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());

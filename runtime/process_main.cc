@@ -57,16 +57,25 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
                    "Hold tick 0 this many seconds after every peer matched, so that monitors "
                    "discover the mission first (below --wait)")
         ->check(NumberIn(CliRanges::start_delay_s));
-  if (std::string(name) == "ipas_actor") {
+  const bool actor = std::string(name) == "ipas_actor";
+  if (actor || takes_sensor_id) {
     app.add_option("--checkpoint", o.checkpoint_dir,
-                   "Keep a checkpoint (journal of every tick and the latest state) in DIR, so a "
-                   "restarted actor can resume (lockstep, estimation.mode centralized)");
+                   actor ? "Keep a checkpoint (journal of every tick and the latest state) in DIR, "
+                           "so a restarted actor can resume (lockstep, estimation.mode centralized)"
+                         : "Keep a checkpoint (the sensor's state at the start of every tick, "
+                           "DIR/sensor_<id>.json), so a restarted sensor can resume (lockstep, "
+                           "estimation.mode centralized)");
     app.add_flag("--resume", o.resume,
-                 "Resume from the checkpoint in --checkpoint DIR: rebuild the state, check it, "
-                 "go on from the next tick");
+                 actor ? "Resume from the checkpoint in --checkpoint DIR: rebuild the state, check "
+                         "it, go on from the next tick"
+                       : "Resume from the checkpoint in --checkpoint DIR: go on from its tick with "
+                         "its vertex, report numbers and noise stream");
     app.add_option("--restart-count", o.restart_count,
-                   "With --resume: this is the K-th restart (picks an RTPS participant id no "
-                   "earlier incarnation had; default: counted from the journal)")
+                   actor ? "With --resume: this is the K-th restart (picks an RTPS participant id "
+                           "no earlier incarnation had; default: counted from the journal)"
+                         : "With --resume: this is the K-th restart (the reports' incarnation and an "
+                           "RTPS participant id no earlier incarnation had; default: the "
+                           "checkpoint's incarnation + 1)")
         ->check(IntegerIn(CliRanges::restart_count));
   }
   app.add_option("--log-level", log_level, "spdlog level")
@@ -99,7 +108,7 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
   }
   if (!o.checkpoint_dir.empty() && (sc.kind != "ipast" || o.realtime_factor > 0.0 ||
                                     sc.ipast.network.mode != estimation::EstimationMode::kCentralized)) {
-    spdlog::error("--checkpoint: actor checkpoints are for IPAST in lockstep with "
+    spdlog::error("--checkpoint: checkpoints are for IPAST in lockstep with "
                   "estimation.mode centralized");
     return 2;
   }

@@ -56,6 +56,7 @@ inline SensorReport FromWire(const msg::SensorReport& m) {
   r.has_measurement = m.has_measurement();
   r.z = m.z();
   r.seq = m.seq();
+  r.incarnation = m.incarnation();
   return r;
 }
 
@@ -69,6 +70,7 @@ inline msg::SensorReport ToWire(const SensorReport& r) {
   m.has_measurement(r.has_measurement);
   m.z(r.z);
   m.seq(r.seq);
+  m.incarnation(r.incarnation);
   return m;
 }
 

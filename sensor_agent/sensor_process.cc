@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -31,7 +35,8 @@ using runtime::Seconds;
 class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime::WaitPort {
  public:
   Ports(const tr::Participant& part, int id, bool realtime)
-      : truth_r(part, tr::TruthSampleTopic(id), tr::kStreamReaderProfile),
+      : truth_r(part, tr::TruthSampleTopic(id),
+                realtime ? tr::kStreamReaderProfile : tr::kDurableReaderProfile),
         done_r(part, tr::kActorTickDoneTopic,
                realtime ? tr::kStreamReaderProfile : tr::kDurableReaderProfile),
         // Subscribed so the clock master counts this sensor among the participants before tick 0.
@@ -60,6 +65,7 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
   }
   bool PublishReport(const SensorReport& r) override { return report_w.Write(runtime::ToWire(r)); }
   mission::ConsensusPort* Consensus() override { return link.get(); }
+  mission::SensorCheckpointPort* Checkpoint() override { return checkpoint.get(); }
 
   bool Await(mission::Input in, std::chrono::milliseconds slice) override {
     switch (in) {
@@ -86,17 +92,65 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
   tr::Reader<msg::ClockTick> clock_r;
   tr::Writer<msg::SensorReport> report_w;
   std::unique_ptr<runtime::ConsensusLink> link;
+  std::unique_ptr<mission::SensorCheckpointPort> checkpoint;
 };
 
+// The checkpoint as one file, replaced whole every tick. Not synced: it is for a process the
+// launcher restarts on the same host (a host that fails takes its launcher with it).
+class FileCheckpoint final : public mission::SensorCheckpointPort {
+ public:
+  explicit FileCheckpoint(std::string path) : path_(std::move(path)) {}
+  void Save(const mission::SensorCheckpoint& c) override {
+    util::WriteFileAtomically(path_, mission::ToJson(c).dump() + "\n");
+  }
+
+ private:
+  std::string path_;
+};
+
+std::string CheckpointPath(const std::string& dir, int id) {
+  return dir + "/sensor_" + std::to_string(id) + ".json";
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open it");
+  return nlohmann::json::parse(f);  // throws on a torn or foreign file
+}
+
 }  // namespace
+
+int RestartedSensorParticipantId(int id, int n_s, int k) {
+  return 100 + (id + n_s * (k - 1)) % 100;
+}
 
 int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   const mission::MissionSetup m = config::MakeMission(sc);
   const int id = o.sensor_id;
   const bool realtime = o.realtime_factor > 0.0;
   if (id < 0 || id >= m.n_s) return runtime::FailWith("--id out of range");
-  tr::Participant part(runtime::Participant(o));
+  // Resumed: the checkpoint is read first, as it also says which restart this is (unless the
+  // launcher did), hence the participant id and the reports' incarnation.
+  tr::ParticipantOptions po = runtime::Participant(o);
+  std::optional<mission::SensorCheckpoint> resume;
+  int incarnation = 0;
+  if (o.resume) {
+    const std::string path = CheckpointPath(o.checkpoint_dir, id);
+    try {
+      resume = mission::SensorCheckpointFromJson(ReadJson(path), id,
+                                                 m.final_tick);
+    } catch (const std::exception& e) {
+      return runtime::FailWith("cannot resume from " + path + ": " + e.what());
+    }
+    incarnation = o.restart_count > 0 ? o.restart_count : resume->incarnation + 1;
+    po.participant_id = RestartedSensorParticipantId(id, m.n_s, incarnation);
+  }
+  tr::Participant part(po);
   Ports ports(part, id, realtime);
+  if (!o.checkpoint_dir.empty()) {
+    std::filesystem::create_directories(o.checkpoint_dir);
+    ports.checkpoint = std::make_unique<FileCheckpoint>(CheckpointPath(o.checkpoint_dir, id));
+  }
   if (!ports.report_w.WaitForMatched(1, Seconds(o.wait_s)))
     return runtime::FailWith("the actor did not subscribe in time");
   if (m.networked()) {
@@ -109,7 +163,11 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   ro.wait_s = o.wait_s;
   ro.realtime = realtime;
   ro.actor_grace_s = runtime::ActorGrace(sc);
-  mission::SensorRole role(m, m.Sensors().at(id), ports, ro);
+  ro.incarnation = incarnation;
+  mission::SensorRole role(m, m.Sensors().at(id), ports, ro, resume ? &*resume : nullptr);
+  if (resume)
+    spdlog::info("resumed at tick {} from {} (incarnation {}, next report {})", resume->tick,
+                 CheckpointPath(o.checkpoint_dir, id), incarnation, resume->node.reports);
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
   spdlog::info("{} reports, {} measurements{}{}", role.reports(), role.measurements(),

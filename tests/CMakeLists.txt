@@ -154,12 +154,14 @@ set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEO
 # mission: an injected sensor kill (the record equals the in-process engine's with the same fault),
 # a sensor hang (SIGSTOP) that is lost and rejoins, the field simulator or the actor killed
 # (everyone ends with that reason), the actor killed and restarted from its checkpoint (at chosen
-# ticks, or from outside), the launcher SIGKILLed (its children end with it), the record on a full
+# ticks, or from outside), sensors killed and restarted from their checkpoints (at chosen ticks, or
+# from outside), the launcher SIGKILLed (its children end with it), the record on a full
 # disk (exit 5, the file and the reason named, the record marked incomplete). Each also checks
 # that /dev/shm keeps nothing of the mission (tests/cli/shm_check.py).
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131
                     actor_restart:133 actor_kill_anywhere:134 sensor_kill_liveliness:135
-                    faults_demo:136 launcher_kill:137 full_disk:138)
+                    faults_demo:136 launcher_kill:137 full_disk:138 sensor_restart:139
+                    sensor_kill_anywhere:140)
   string(REPLACE ":" ";" cd ${case_domain})
   list(GET cd 0 fault_case)
   list(GET cd 1 fault_domain)

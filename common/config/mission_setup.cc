@@ -18,6 +18,7 @@ mission::MissionSetup MakeMission(const Scenario& sc) {
   m.faults_present = sc.faults.present;
   m.report_timeout_s = sc.faults.report_timeout;
   m.actor_restarts = sc.faults.actor_restarts;
+  m.sensor_restarts = sc.faults.sensor_restarts;
   m.faults = sc.faults.inject;
   m.Finish();
   return m;

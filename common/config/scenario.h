@@ -68,6 +68,9 @@ struct Faults {
   // How many times the launcher restarts an actor that died (by a signal), from its checkpoint
   // (actor_journal.h). > 0 makes the actor keep its journal (runs/<id>/checkpoint/). Lockstep.
   int actor_restarts = 0;
+  // How many times the launcher restarts each sensor agent that died (by a signal), from its
+  // checkpoint (mission/sensor_checkpoint.h, runs/<id>/checkpoint/sensor_<k>.json). Lockstep.
+  int sensor_restarts = 0;
 };
 
 struct Scenario {

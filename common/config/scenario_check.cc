@@ -251,6 +251,7 @@ util::OptionProblems CheckFaults(const Faults& f, int n_s, int final_tick, const
   OptionProblems out;
   util::CheckNumber("report_timeout", f.report_timeout, FaultRanges::report_timeout, &out);
   util::CheckInteger("actor_restarts", f.actor_restarts, FaultRanges::actor_restarts, &out);
+  util::CheckInteger("sensor_restarts", f.sensor_restarts, FaultRanges::sensor_restarts, &out);
   if (f.inject.size() > FaultRanges::max_inject)
     out.push_back(
         {"inject", "must have at most " + std::to_string(FaultRanges::max_inject) + " items"});

@@ -33,6 +33,7 @@ struct DeploymentRanges {
 struct FaultRanges {
   static constexpr util::Range report_timeout = util::Range::OpenClosed(0.0, 3600.0);  // s
   static constexpr util::IntRange actor_restarts{0, 100};
+  static constexpr util::IntRange sensor_restarts{0, 100};  // per sensor
   static constexpr std::size_t max_inject = 1000;
   static constexpr util::Range seconds = util::Range::Closed(0.0, 3600.0);  // a stop's length
   static util::IntRange Sensor(int n_s) { return {0, n_s - 1}; }
@@ -51,7 +52,7 @@ util::OptionProblems CheckDeployment(const Deployment& deployment, int n_s);
 // dir is a path without control characters or spaces at either end, required when enabled.
 util::OptionProblems CheckSecurity(const Security& security, const util::KeyNamer& name = nullptr);
 
-// report_timeout, actor_restarts, and every injected fault: a sensor of n_s (process sensor), a
+// report_timeout, actor_restarts, sensor_restarts, and every injected fault: a sensor of n_s (process sensor), a
 // tick in [1, final_tick], a kind, a stop's seconds > 0, and no more actor kills than restarts.
 util::OptionProblems CheckFaults(const Faults& faults, int n_s, int final_tick,
                                  const util::KeyNamer& name = nullptr);

@@ -1,6 +1,6 @@
 // faults (kind: ipast): the distributed actor's bound on waiting for a tick's reports, the
-// launcher's actor restarts, and the faults injected at chosen ticks. Read and written:
-//   faults: {report_timeout: S, actor_restarts: N,
+// launcher's actor and sensor restarts, and the faults injected at chosen ticks. Read and written:
+//   faults: {report_timeout: S, actor_restarts: N, sensor_restarts: N,
 //            inject: [{sensor: K | process: actor, tick: T, kind: kill|stop, seconds: S}]}
 #include <limits>
 #include <vector>
@@ -36,6 +36,7 @@ void ParseFaults(Section& root, Scenario& s) {
   s.faults.report_timeout =
       f.Number("report_timeout", s.faults.report_timeout, FaultRanges::report_timeout);
   s.faults.actor_restarts = f.Integer("actor_restarts", 0, FaultRanges::actor_restarts);
+  s.faults.sensor_restarts = f.Integer("sensor_restarts", 0, FaultRanges::sensor_restarts);
   std::vector<Section> items = f.MapList("inject", std::numeric_limits<std::size_t>::max());
   for (Section& item : items) s.faults.inject.push_back(ParseFault(item, s.ipas.n_s, final_tick));
   RequireValidSoFar(s);
@@ -48,6 +49,8 @@ void EmitFaults(YAML::Emitter& e, const Faults& f) {
   e << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "report_timeout" << YAML::Value << f.report_timeout;
   if (f.actor_restarts > 0) e << YAML::Key << "actor_restarts" << YAML::Value << f.actor_restarts;
+  if (f.sensor_restarts > 0)
+    e << YAML::Key << "sensor_restarts" << YAML::Value << f.sensor_restarts;
   e << YAML::Key << "inject" << YAML::Value << YAML::BeginSeq;
   for (const SensorFault& x : f.inject) {
     e << YAML::Flow << YAML::BeginMap;

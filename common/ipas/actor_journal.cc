@@ -48,7 +48,7 @@ SensorCommand CommandFromJson(const json& j) {
 // Reports as arrays; doubles are written with 17 significant digits, so z comes back bit for bit.
 json ReportToJson(const SensorReport& r) {
   return json::array({r.sensor_id, r.seq, r.tick, static_cast<int>(r.state), r.vertex,
-                      r.assigned_basis, r.has_measurement, r.z});
+                      r.assigned_basis, r.has_measurement, r.z, r.incarnation});
 }
 SensorReport ReportFromJson(const json& j) {
   SensorReport r;
@@ -63,6 +63,7 @@ SensorReport ReportFromJson(const json& j) {
   r.assigned_basis = j.at(5).get<int>();
   r.has_measurement = j.at(6).get<bool>();
   r.z = j.at(7).get<double>();
+  r.incarnation = j.at(8).get<int>();
   return r;
 }
 

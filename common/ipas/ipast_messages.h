@@ -38,6 +38,10 @@ struct SensorReport {      // sensor -> actor
   // applies each (sensor_id, seq) at most once (ReportLedger), so a report delivered twice (a
   // restarted actor's durable history, a replay) is never applied twice.
   int seq = 0;
+  // Which process of this sensor sent it: 0 for the first, K for its K-th restart
+  // (faults.sensor_restarts). Once the actor has taken a report of incarnation K, reports of an
+  // earlier one are refused.
+  int incarnation = 0;
 };
 
 struct PlanRecord {
@@ -102,6 +106,14 @@ struct ActorRestart {
   int tick = 0;
   int resumed_from = -1;
   int replayed_ticks = 0;
+};
+
+// A restarted sensor (faults.sensor_restarts; the record lists each): the actor took the first
+// report of its `incarnation`-th restart at `tick`.
+struct SensorRestart {
+  int sensor_id = 0;
+  int tick = 0;
+  int incarnation = 0;
 };
 
 // The reason recorded when a sensor's report of a tick did not come (in process: it was

@@ -49,6 +49,7 @@ struct IpastMissionResult {
   std::vector<MembershipEvent> membership;
   std::vector<SensorFault> faults;  // what was injected (the record lists it)
   std::vector<ActorRestart> actor_restarts;
+  std::vector<SensorRestart> sensor_restarts;  // in the order the actor took their first reports
   int dropped_reports = 0;
   // Referee (truth): incurred cost of the executed path, true optima from t = 0 with and
   // without waiting, and per plan the true cost of its path and the optimum from its start.
@@ -71,6 +72,7 @@ struct IpastSetup {
   Eigen::VectorXd theta0;
   std::uint64_t seed = 1;
   std::vector<SensorFault> faults;  // injected; the in-process engine models kind "kill"
+  int sensor_restarts = 0;          // per sensor: a killed sensor resumes from its checkpoint
 };
 
 // The actor's half of a mission result (plans, reconfigurations, counters, outcome); every

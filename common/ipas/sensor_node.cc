@@ -29,7 +29,28 @@ SensorReport SensorNode::Stamp(int tick) {
   r.tick = tick;
   r.vertex = vertex_;
   r.assigned_basis = assigned_;
+  r.incarnation = incarnation_;
   return r;
+}
+
+SensorNodeState SensorNode::state() const {
+  SensorNodeState s;
+  s.vertex = vertex_;
+  s.assigned_basis = assigned_;
+  s.arrive_tick = arrive_tick_;
+  s.stood_down = stood_down_;
+  s.reports = reports_;
+  s.noise = rng_.state();
+  return s;
+}
+
+void SensorNode::Restore(const SensorNodeState& s) {
+  vertex_ = s.vertex;
+  assigned_ = s.assigned_basis;
+  arrive_tick_ = s.arrive_tick;
+  stood_down_ = s.stood_down;
+  reports_ = s.reports;
+  rng_.Restore(s.noise);
 }
 
 SensorReport SensorNode::Presence(int tick) {

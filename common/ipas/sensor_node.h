@@ -9,6 +9,16 @@
 
 namespace ipas {
 
+// Everything a SensorNode carries from one tick to the next (a sensor checkpoint's).
+struct SensorNodeState {
+  int vertex = 0;
+  int assigned_basis = -1;
+  int arrive_tick = 0;
+  bool stood_down = false;
+  int reports = 0;  // the next report's seq
+  util::Rng::State noise;
+};
+
 class SensorNode {
  public:
   SensorNode(int id, int vertex, int assigned_basis, double noise_std, int m_ticks,
@@ -23,6 +33,12 @@ class SensorNode {
   // A report of this tick without a measurement (a dropped sensor's presence: it has no sample);
   // its noise stream is not drawn.
   SensorReport Presence(int tick);
+  // Which process of this sensor it is: 0 the first, K its K-th restart (stamped on reports).
+  void set_incarnation(int k) { incarnation_ = k; }
+  int incarnation() const { return incarnation_; }
+  SensorNodeState state() const;
+  // Continues from `s` exactly: the reports after it equal the saved node's, noise included.
+  void Restore(const SensorNodeState& s);
 
  private:
   // A report of this tick with its id, next seq, vertex and basis; state and measurement unset.
@@ -33,6 +49,7 @@ class SensorNode {
   int arrive_tick_ = 0;
   bool stood_down_ = false;
   int reports_ = 0;  // the next report's seq
+  int incarnation_ = 0;
   util::Rng rng_;
 };
 

@@ -50,6 +50,7 @@ const char* RejectName(Reject r) {
     case Reject::kNotAdjacent: return "not_adjacent";
     case Reject::kNegativeVariance: return "negative_variance";
     case Reject::kDuplicate: return "duplicate";
+    case Reject::kOldIncarnation: return "old_incarnation";
   }
   return "unknown";
 }
@@ -57,7 +58,7 @@ const char* RejectName(Reject r) {
 const std::vector<Reject>& AllRejects() {
   static const std::vector<Reject> all = [] {
     std::vector<Reject> v;
-    for (int i = 1; i <= static_cast<int>(Reject::kDuplicate); ++i)
+    for (int i = 1; i <= static_cast<int>(Reject::kOldIncarnation); ++i)
       v.push_back(static_cast<Reject>(i));
     return v;
   }();
@@ -66,7 +67,7 @@ const std::vector<Reject>& AllRejects() {
 
 Reject ValidateReport(const SensorReport& r, const ValidationLimits& lim) {
   if (r.sensor_id < 0 || r.sensor_id >= lim.n_s) return Reject::kUnknownSensor;
-  if (r.seq < 0) return Reject::kBadIndex;
+  if (r.seq < 0 || r.incarnation < 0) return Reject::kBadIndex;
   if (const Reject t = TickIn(r.tick, lim); t != Reject::kOk) return t;
   const int state = static_cast<int>(r.state);
   if (state < static_cast<int>(SensorState::kIdle) || state > static_cast<int>(SensorState::kFailed))
@@ -145,12 +146,19 @@ std::string RejectCounter::Summary() const {
 
 Reject ReportLedger::Check(const SensorReport& r) const {
   if (r.sensor_id < 0 || r.sensor_id >= static_cast<int>(last_.size())) return Reject::kUnknownSensor;
-  return r.seq > last_[static_cast<std::size_t>(r.sensor_id)] ? Reject::kOk : Reject::kDuplicate;
+  const auto i = static_cast<std::size_t>(r.sensor_id);
+  if (r.incarnation < incarnation_[i]) return Reject::kOldIncarnation;
+  return r.seq > last_[i] ? Reject::kOk : Reject::kDuplicate;
 }
 
 void ReportLedger::Take(const SensorReport& r) {
   IPAS_DEMAND(Check(r) == Reject::kOk);
-  last_[static_cast<std::size_t>(r.sensor_id)] = r.seq;
+  const auto i = static_cast<std::size_t>(r.sensor_id);
+  if (r.incarnation > incarnation_[i]) {
+    incarnation_[i] = r.incarnation;
+    restarts_.push_back({r.sensor_id, r.tick, r.incarnation});
+  }
+  last_[i] = r.seq;
   ++taken_;
   measurements_ += r.has_measurement ? 1 : 0;
 }

@@ -33,6 +33,7 @@ enum class Reject {
   kNotAdjacent,         // consecutive path vertices not 4-neighbours on the grid (nor equal)
   kNegativeVariance,    // a variance < 0
   kDuplicate,           // a report already applied (its sensor's sequence number, ReportLedger)
+  kOldIncarnation,      // a report of a sensor process since restarted (ReportLedger)
 };
 
 // "ok", "unknown_sensor", ...: the reason's name for counters and the record.
@@ -82,9 +83,11 @@ class RejectCounter {
   std::uint64_t total() const;
   // "unknown_sensor=2 non_finite=1" (only reasons seen), or "" when nothing was refused.
   std::string Summary() const;
+  // Adds n refusals of reason r (a restarted sensor's predecessor's counts, from its checkpoint).
+  void Add(Reject r, std::uint64_t n) { counts_[static_cast<int>(r)] += r == Reject::kOk ? 0 : n; }
 
  private:
-  std::uint64_t counts_[static_cast<int>(Reject::kDuplicate) + 1] = {};
+  std::uint64_t counts_[static_cast<int>(Reject::kOldIncarnation) + 1] = {};
 };
 
 // Exactly-once delivery of reports to the actor: per sensor, the highest sequence number taken
@@ -93,19 +96,29 @@ class RejectCounter {
 // the durable history to a restarted actor, a duplicate on the wire, a replay) and is refused.
 class ReportLedger {
  public:
-  explicit ReportLedger(int n_s = 0) : last_(static_cast<std::size_t>(n_s), -1) {}
-  // kUnknownSensor for an id outside [0, N_S), kDuplicate for a seq already taken, else kOk.
+  explicit ReportLedger(int n_s = 0)
+      : last_(static_cast<std::size_t>(n_s), -1), incarnation_(static_cast<std::size_t>(n_s), 0) {}
+  // kUnknownSensor for an id outside [0, N_S), kOldIncarnation for a report of an incarnation
+  // before the latest taken from its sensor, kDuplicate for a seq already taken, else kOk. A
+  // restarted sensor continues its predecessor's sequence numbers (its checkpoint), so its
+  // first report is taken unless the predecessor's copy of it was.
   Reject Check(const SensorReport& r) const;
-  // Records r as taken (Check(r) must have been kOk).
+  // Records r as taken (Check(r) must have been kOk); the first report of a later incarnation
+  // is a restart (restarts()).
   void Take(const SensorReport& r);
   // The last seq taken from sensor id (-1: none yet).
   int last(int id) const { return last_.at(static_cast<std::size_t>(id)); }
   const std::vector<int>& last_seq() const { return last_; }
+  // Every sensor's latest incarnation taken (0: never restarted).
+  const std::vector<int>& incarnations() const { return incarnation_; }
+  // The restarts seen, in the order their first reports were taken.
+  const std::vector<SensorRestart>& restarts() const { return restarts_; }
   std::uint64_t taken() const { return taken_; }
   std::uint64_t measurements_taken() const { return measurements_; }  // taken with a measurement
 
  private:
-  std::vector<int> last_;
+  std::vector<int> last_, incarnation_;
+  std::vector<SensorRestart> restarts_;
   std::uint64_t taken_ = 0, measurements_ = 0;
 };
 

@@ -12,6 +12,7 @@ add_library(ipas_mission STATIC
   actor_role.cc
   inproc_engine.cc
   file_journal.cc
+  sensor_checkpoint.cc
 )
 add_library(ipas::mission ALIAS ipas_mission)
 ipas_layer(ipas_mission)

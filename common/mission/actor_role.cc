@@ -84,10 +84,27 @@ bool ActorRole::Complete() const {
 
 // Membership by liveliness too (faults section): a sensor whose report writer has lapsed is
 // not waited for.
+// A sensor the launcher may still restart is waited for although its writer lapsed: its
+// successor reports with a writer of its own.
 void ActorRole::UpdateLapsed() {
   if (Timed())
     for (int id = 0; id < m_.n_s; ++id)
-      lapsed_[id] = sensor_writer_[id] && ports_.WriterLapsed(*sensor_writer_[id]);
+      lapsed_[id] = !MayRestart(id) && sensor_writer_[id] && ports_.WriterLapsed(*sensor_writer_[id]);
+}
+
+bool ActorRole::MayRestart(int id) const {
+  return m_.sensor_restarts > ledger_.incarnations()[static_cast<std::size_t>(id)];
+}
+
+// How long a tick's reports are waited for: faults.report_timeout, or, while a live sensor
+// without its report may still be restarted (faults.sensor_restarts), the bound on any wait for
+// a peer (a restarted sensor must start, match and resume first).
+double ActorRole::ReportBound() const {
+  if (!Timed()) return options_.wait_s;
+  for (int id = 0; id < m_.n_s; ++id)
+    if (core_->SensorAlive(id) && !Have(id) && MayRestart(id))
+      return std::max(m_.report_timeout_s, options_.wait_s);
+  return m_.report_timeout_s;
 }
 
 void ActorRole::TakeLockstepReports() {
@@ -107,6 +124,10 @@ void ActorRole::TakeLockstepReports() {
                    : core_->Plausible(rep) ? Reject::kOk
                                            : Reject::kInconsistent))
       continue;
+    if (rep.incarnation > ledger_.incarnations()[static_cast<std::size_t>(rep.sensor_id)])
+      ports_.Warn("sensor " + std::to_string(rep.sensor_id) + " restarted (incarnation " +
+                  std::to_string(rep.incarnation) + "): its report of tick " +
+                  std::to_string(rep.tick) + " taken, its earlier incarnations' refused");
     ledger_.Take(rep);
     sensor_writer_[rep.sensor_id] = r->writer;
     pending_[rep.tick].push_back(rep);
@@ -128,7 +149,7 @@ void ActorRole::TakeRealtimeReports() {
 }
 
 void ActorRole::Membership() {
-  const double bound = Timed() ? m_.report_timeout_s : options_.wait_s;
+  const double bound = ReportBound();
   for (int id = 0; id < m_.n_s; ++id) {
     const std::string sid = std::to_string(id), k = std::to_string(k_);
     if (core_->SensorAlive(id) && !Have(id)) {
@@ -275,6 +296,7 @@ bool ActorRole::Resume() {
 void ActorRole::Finish() {
   last_ = std::min(k_ - 1, m_.final_tick);
   outcome_ = core_->Outcome(last_);
+  outcome_.ipast.sensor_restarts = ledger_.restarts();
   const std::string& how = outcome_.how;
   StatusUpdate st;
   st.tick = last_;
@@ -361,10 +383,8 @@ std::optional<Progress> ActorRole::Step() {
       return std::nullopt;
     case Phase::kReports:
       TakeLockstepReports();
-      if (!Complete()) {
-        const double bound = Timed() ? m_.report_timeout_s : options_.wait_s;
-        return Progress::Waiting({Input::kReports, k_, bound, Peer::kField, 3.0, false});
-      }
+      if (!Complete())
+        return Progress::Waiting({Input::kReports, k_, ReportBound(), Peer::kField, 3.0, false});
       phase_ = Phase::kFault;
       return std::nullopt;
     case Phase::kRtClock:

@@ -85,6 +85,8 @@ class ActorRole {
   TickDone MakeTickDone(int tick, const ActorStep& step, bool is_done) const;
   void Finish();
   void UpdateLapsed();
+  bool MayRestart(int id) const;  // faults.sensor_restarts not yet used up by sensor id
+  double ReportBound() const;
   bool Timed() const { return m_.faults_present && k_ > 0; }
 
   const MissionSetup& m_;

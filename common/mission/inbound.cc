@@ -62,4 +62,10 @@ nlohmann::json Inbound::ToJson() const {
   return j;
 }
 
+void Inbound::Carry(const nlohmann::json& counts) {
+  for (Reject r : AllRejects())
+    if (const auto it = counts.find(RejectName(r)); it != counts.end() && it->is_number_unsigned())
+      counter_.Add(r, it->get<std::uint64_t>());
+}
+
 }  // namespace ipas::mission

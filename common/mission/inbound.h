@@ -30,6 +30,9 @@ class Inbound {
   const RejectCounter& counter() const { return counter_; }
   // {"reason": count} of the reasons seen.
   nlohmann::json ToJson() const;
+  // Adds counts in ToJson()'s form (a restarted sensor's predecessor's); unknown reasons are
+  // ignored.
+  void Carry(const nlohmann::json& counts);
 
  private:
   ValidationLimits lim_;

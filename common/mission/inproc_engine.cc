@@ -52,9 +52,17 @@ class FieldWire final : public FieldPorts {
   Wires& w_;
 };
 
+// A sensor's checkpoint kept in memory (faults.sensor_restarts).
+class MemoryCheckpoint final : public SensorCheckpointPort {
+ public:
+  void Save(const SensorCheckpoint& c) override { saved = c; }
+  std::optional<SensorCheckpoint> saved;
+};
+
 class SensorWire final : public SensorPorts {
  public:
-  SensorWire(Wires& w, int id) : w_(w), id_(id), consensus_(&w.consensus, id) {}
+  SensorWire(Wires& w, int id, bool checkpointed)
+      : w_(w), id_(id), consensus_(&w.consensus, id), checkpointed_(checkpointed) {}
   void Info(const std::string&) override {}
   void Warn(const std::string&) override {}
   void Strike(const SensorFault& f) override {
@@ -71,11 +79,16 @@ class SensorWire final : public SensorPorts {
     return true;
   }
   ConsensusPort* Consensus() override { return &consensus_; }
+  SensorCheckpointPort* Checkpoint() override { return checkpointed_ ? &checkpoint : nullptr; }
+  // The restarted sensor's report writer is a new one: not lapsed.
+  void Restarted() { w_.dead[id_] = false; }
+  MemoryCheckpoint checkpoint;
 
  private:
   Wires& w_;
   int id_;
   memory::Consensus consensus_;
+  bool checkpointed_;
 };
 
 class ActorWire final : public ActorPorts {
@@ -122,14 +135,14 @@ class ActorWire final : public ActorPorts {
 class Mission {
  public:
   Mission(const MissionSetup& m, const std::vector<int>* watch)
-      : m_(m), watch_(watch), wires_(m.n_s), field_ports_(wires_) {
+      : m_(m), watch_(watch), wires_(m.n_s), field_ports_(wires_), restarted_(m.n_s, 0) {
     journaled_ = std::any_of(m.faults.begin(), m.faults.end(), [](const SensorFault& f) {
       return f.actor() && f.kind == "kill";
     });
     field_ = std::make_unique<FieldRole>(m, field_ports_, RoleOptions{});
     std::vector<SensorNode> nodes = m.Sensors();
     for (int k = 0; k < m.n_s; ++k) {
-      sensor_ports_.push_back(std::make_unique<SensorWire>(wires_, k));
+      sensor_ports_.push_back(std::make_unique<SensorWire>(wires_, k, m.sensor_restarts > 0));
       sensors_.push_back(std::make_unique<SensorRole>(m, nodes[k], *sensor_ports_[k], RoleOptions{}));
     }
     actor_ports_ = std::make_unique<ActorWire>(wires_, m.n_s, journaled_);
@@ -153,7 +166,20 @@ class Mission {
         after();
       };
       turn(*field_, 0);
-      for (std::size_t k = 0; k < sensors_.size(); ++k) turn(*sensors_[k], k + 1);
+      for (std::size_t k = 0; k < sensors_.size(); ++k) {
+        turn(*sensors_[k], k + 1);
+        if (sensors_[k]->killed() && restarted_[k] < m_.sensor_restarts) {
+          // Restarted from its checkpoint, as the launcher restarts a sensor process.
+          RoleOptions o;
+          o.incarnation = ++restarted_[k];
+          SensorWire& ports = *sensor_ports_[k];
+          ports.Restarted();
+          sensors_[k] = std::make_unique<SensorRole>(m_, m_.Sensors()[k], ports, o,
+                                                     &*ports.checkpoint.saved);
+          done[k + 1] = false;
+          moved = true;
+        }
+      }
       turn(*actor_, sensors_.size() + 1);
       if (actor_->killed()) {
         // Restarted from its checkpoint, as the launcher restarts an actor process.
@@ -194,6 +220,7 @@ class Mission {
   std::unique_ptr<ActorWire> actor_ports_;
   std::unique_ptr<FieldRole> field_;
   std::vector<std::unique_ptr<SensorRole>> sensors_;
+  std::vector<int> restarted_;  // each sensor's restarts so far
   std::unique_ptr<ActorRole> actor_;
 };
 

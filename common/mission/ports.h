@@ -19,6 +19,7 @@
 #include "ipas/actor_journal.h"
 #include "ipas/ipast.h"
 #include "ipas/validate.h"
+#include "mission/sensor_checkpoint.h"
 
 namespace ipas::mission {
 
@@ -153,6 +154,8 @@ class SensorPorts : public LogPort, public FaultPort {
   virtual std::optional<ClockTick> TakeClock() = 0;       // realtime
   virtual bool PublishReport(const SensorReport& r) = 0;  // false: cannot write
   virtual ConsensusPort* Consensus() = 0;                 // null: centralized
+  // Null unless the sensor may be restarted (faults.sensor_restarts).
+  virtual SensorCheckpointPort* Checkpoint() { return nullptr; }
 };
 
 class FieldPorts : public LogPort {

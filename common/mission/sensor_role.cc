@@ -1,12 +1,13 @@
 #include "mission/sensor_role.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace ipas::mission {
 
 SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports,
-                       const RoleOptions& options)
+                       const RoleOptions& options, const SensorCheckpoint* resume)
     : m_(m),
       id_(node.id()),
       ports_(ports),
@@ -19,6 +20,39 @@ SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& port
   if (m.networked())
     filter_ = std::make_unique<estimation::NetworkNode>(
         id_, m.ipast.network, estimation::LinearModel::FromDynamics(m.dynamics), m.ipast.lambda_0);
+  node_.set_incarnation(options.incarnation);
+  if (resume) {
+    // Checked by the loader (lockstep, centralized); the network filter is not in a checkpoint.
+    if (options.realtime || filter_)
+      throw std::logic_error("a sensor resumes only in a lockstep centralized mission");
+    node_.Restore(resume->node);
+    k_ = resume->tick;
+    commanded_ = resume->commanded;
+    dropped_ = resume->dropped;
+    was_dropped_ = resume->was_dropped;
+    reports_ = resume->reports;
+    measurements_ = resume->measurements;
+    presence_reports_ = resume->presence_reports;
+    in_.Carry(resume->dropped_samples);
+    resumed_at_ = resume->tick;
+    phase_ = Phase::kTruth;
+  }
+}
+
+void SensorRole::SaveCheckpoint(SensorCheckpointPort& port) const {
+  SensorCheckpoint c;
+  c.sensor_id = id_;
+  c.tick = k_;
+  c.incarnation = node_.incarnation();
+  c.node = node_.state();
+  c.commanded = commanded_;
+  c.dropped = dropped_;
+  c.was_dropped = was_dropped_;
+  c.reports = reports_;
+  c.measurements = measurements_;
+  c.presence_reports = presence_reports_;
+  c.dropped_samples = in_.ToJson();
+  port.Save(c);
 }
 
 Progress SensorRole::Fail(const std::string& why) {
@@ -91,8 +125,10 @@ std::optional<Progress> SensorRole::TakeTickDone() {
   return std::nullopt;
 }
 
-// An injected fault of this sensor at tick k strikes before its report.
+// An injected fault of this sensor at tick k strikes before its report; the checkpoint of tick
+// k (when the sensor may be restarted) is kept before that, so a kill loses nothing.
 std::optional<Progress> SensorRole::Faults() {
+  if (SensorCheckpointPort* c = ports_.Checkpoint()) SaveCheckpoint(*c);
   for (const SensorFault& f : m_.faults) {
     if (f.actor() || f.sensor_id != id_ || f.tick != k_) continue;
     ports_.Strike(f);  // a process does not come back from a kill

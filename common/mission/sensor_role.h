@@ -16,6 +16,7 @@
 #include "mission/consensus_step.h"
 #include "mission/inbound.h"
 #include "mission/ports.h"
+#include "mission/sensor_checkpoint.h"
 #include "mission/setup.h"
 
 namespace ipas::mission {
@@ -24,12 +25,16 @@ struct RoleOptions {
   double wait_s = 20.0;       // the bound on a wait for a peer
   bool realtime = false;
   double actor_grace_s = 3.0;  // the actor is gone after this long without liveliness
+  int incarnation = 0;         // a sensor: 0, or K for its K-th restart (faults.sensor_restarts)
 };
 
 class SensorRole {
  public:
-  // `node`: the sensor as tick 0 finds it (MissionSetup::Sensors()[id]).
-  SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports, const RoleOptions& options);
+  // `node`: the sensor as tick 0 finds it (MissionSetup::Sensors()[id]). `resume`: a restarted
+  // sensor (lockstep, centralized) continues from its predecessor's checkpoint: at that tick's
+  // truth sample, the tick's faults already struck.
+  SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports, const RoleOptions& options,
+             const SensorCheckpoint* resume = nullptr);
   // Runs as far as the ports allow.
   Progress Advance();
   // A wait ended without its input: the sensor gives up (failure()).
@@ -41,6 +46,7 @@ class SensorRole {
   int measurements() const { return measurements_; }
   int skipped() const { return skipped_; }
   int presence_reports() const { return presence_reports_; }  // sent while dropped
+  int resumed_at() const { return resumed_at_; }  // the checkpoint's tick (-1: not resumed)
   const Inbound& inbound() const { return in_; }
   const estimation::NetworkNode* filter() const { return filter_.get(); }
   const ConsensusStep& consensus() const { return step_; }
@@ -57,6 +63,7 @@ class SensorRole {
   std::optional<Progress> TakeTruth();
   Progress Realtime();
   void Report(int tick, double c);
+  void SaveCheckpoint(SensorCheckpointPort& port) const;
 
   const MissionSetup& m_;
   int id_;
@@ -79,6 +86,7 @@ class SensorRole {
   int truths_ = 0;  // truth samples taken (realtime: the wait's key)
   int reports_ = 0, measurements_ = 0, skipped_ = 0;
   bool killed_ = false;
+  int resumed_at_ = -1;
   long progress_ = 0;
   std::string failure_;
 };

@@ -46,6 +46,7 @@ MissionSetup IpastMission(const IpastSetup& setup, const IpastOptions& options) 
   m.ipast = options;
   m.faults = setup.faults;
   m.faults_present = !setup.faults.empty();
+  m.sensor_restarts = setup.sensor_restarts;
   m.Finish();
   return m;
 }

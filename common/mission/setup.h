@@ -33,6 +33,7 @@ struct MissionSetup {
   bool faults_present = false;
   double report_timeout_s = 1.0;
   int actor_restarts = 0;
+  int sensor_restarts = 0;  // per sensor: a missing report waits for the restarted sensor
   std::vector<SensorFault> faults;
   // Derived (Finish()): sensors, last tick, IPAST's s_0 and the bases the sensors serve.
   int n_s = 0;

@@ -57,6 +57,11 @@ json Restarts(const std::vector<ActorRestart>& v) {
   for (const ActorRestart& a : v) out.push_back({a.tick, a.resumed_from, a.replayed_ticks});
   return out;
 }
+json Restarts(const std::vector<SensorRestart>& v) {
+  json out = json::array();
+  for (const SensorRestart& s : v) out.push_back({s.sensor_id, s.tick, s.incarnation});
+  return out;
+}
 }  // namespace
 
 json ActorOutcomeToJson(const IpastMissionResult& r) {
@@ -86,7 +91,8 @@ json ActorOutcomeToJson(const IpastMissionResult& r) {
           {"measurements_applied", r.measurements_applied},
           {"dropped_reports", r.dropped_reports}, {"membership", Membership(r.membership)},
           {"initial_sensors", r.initial_sensors},
-          {"initial_bases", r.initial_bases}, {"actor_restarts", Restarts(r.actor_restarts)}};
+          {"initial_bases", r.initial_bases}, {"actor_restarts", Restarts(r.actor_restarts)},
+          {"sensor_restarts", Restarts(r.sensor_restarts)}};
 }
 
 void ActorOutcomeFromJson(const json& j, IpastMissionResult* r) {
@@ -155,6 +161,9 @@ void ActorOutcomeFromJson(const json& j, IpastMissionResult* r) {
   r->actor_restarts.clear();
   for (const json& a : j.value("actor_restarts", json::array()))
     r->actor_restarts.push_back({a.at(0).get<int>(), a.at(1).get<int>(), a.at(2).get<int>()});
+  r->sensor_restarts.clear();
+  for (const json& s : j.value("sensor_restarts", json::array()))
+    r->sensor_restarts.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>()});
 }
 
 json RefereeToJson(const IpastMissionResult& r) {

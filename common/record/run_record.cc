@@ -216,6 +216,12 @@ std::vector<nlohmann::json> IpastEvents(const IpastMissionResult& r, const Ipast
                                            {"t", a.tick * o.dt_kf},
                                            {"resumed_from", a.resumed_from},
                                            {"replayed_ticks", a.replayed_ticks}});
+  for (const SensorRestart& s : r.sensor_restarts)
+    ev.emplace_back(s.tick, nlohmann::json{{"event", "sensor_restart"},
+                                           {"tick", s.tick},
+                                           {"t", s.tick * o.dt_kf},
+                                           {"sensor", s.sensor_id},
+                                           {"incarnation", s.incarnation}});
   for (const MembershipEvent& m : r.membership)
     ev.emplace_back(m.tick, nlohmann::json{{"event", "membership"},
                                            {"tick", m.tick},
@@ -283,6 +289,7 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
       {"measurements_applied", r.measurements_applied},
       {"faults_injected", r.faults.size()},
       {"actor_restarts", r.actor_restarts.size()},
+      {"sensor_restarts", r.sensor_restarts.size()},
       {"sensors_lost", std::count_if(r.membership.begin(), r.membership.end(),
                                      [](const MembershipEvent& m) { return !m.alive; })},
       {"sensors_rejoined", std::count_if(r.membership.begin(), r.membership.end(),

@@ -80,6 +80,26 @@ class Rng {
     return r * std::cos(a);
   }
 
+  // The whole state (a checkpoint's): the four words and Normal()'s kept second value.
+  struct State {
+    std::uint64_t s[4] = {};
+    double spare = 0.0;
+    bool has_spare = false;
+  };
+  State state() const {
+    State st;
+    for (int i = 0; i < 4; ++i) st.s[i] = s_[i];
+    st.spare = spare_;
+    st.has_spare = has_spare_;
+    return st;
+  }
+  // Continues the stream from `st` exactly (the draws after it equal the saved generator's).
+  void Restore(const State& st) {
+    for (int i = 0; i < 4; ++i) s_[i] = st.s[i];
+    spare_ = st.spare;
+    has_spare_ = st.has_spare;
+  }
+
  private:
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];

@@ -203,11 +203,14 @@
     </data_reader>
 
 
-    <!-- Lockstep sensor reports and actor tick-dones: the stream QoS, but TRANSIENT_LOCAL
-         (actor checkpoints, common/ipas/actor_journal.h). A restarted actor (a late joiner) is
+    <!-- Lockstep sensor reports, actor tick-dones and truth samples: the stream QoS, but
+         TRANSIENT_LOCAL (actor and sensor checkpoints, common/ipas/actor_journal.h,
+         common/mission/sensor_checkpoint.h). A restarted actor (a late joiner) is
          given the reports its dead predecessor had taken and not yet applied, and refuses the
          ones it applied before by their sequence numbers; the field simulator and the sensors
-         are given the tick-done it sends again on resuming even if they match it only later.
+         are given the tick-done it sends again on resuming even if they match it only later; a
+         restarted sensor is given the truth sample of the tick it resumes at (a field simulator
+         writes a sensor at most two samples a tick, its own and a revised one).
          Each writer keeps its last 16 samples: in lockstep a sensor has at most two reports
          unacknowledged (it waits for every tick-done) and the actor at most three tick-dones (a
          sensor is at most one tick ahead of the field simulator), so KEEP_LAST never replaces

@@ -4,6 +4,7 @@
 #   fault_test.sh IPAS SRC CASE      CASE: sensor_kill | sensor_kill_liveliness | sensor_stop |
 #                                          field_death | actor_death |
 #                                          actor_restart | actor_kill_anywhere | faults_demo |
+#                                          sensor_restart | sensor_kill_anywhere |
 #                                          launcher_kill | full_disk
 # Every case checks that the mission completes (or ends with a clear reason), that the record
 # lists the fault and every membership change, that no process of ours outlives its bound, and
@@ -207,6 +208,81 @@ print(f"published by the sensors: {reports} reports, {measurements} measurements
 ok = (len(published) == 2 and actor["reports_taken"] == reports and
       actor["measurement_reports_taken"] == measurements and
       actor["measurements_applied"] == clean["measurements_applied"] and dup > 0)
+sys.exit(0 if ok else 1)
+PY
+    ;;
+  sensor_restart|sensor_kill_anywhere)
+    # sensor_restart: sensor 1 SIGKILLs itself at ticks 120 and 300, sensor 0 at tick 200, each
+    # time at the start of the tick, before its report (faults.sensor_restarts: 2). The launcher
+    # restarts each with --resume; the new process reads its checkpoint (vertex, report numbers,
+    # noise stream), is given the tick's truth sample by the field simulator's durable history and
+    # reports with a new incarnation. The record equals the in-process engine's with the same
+    # faults, which equals the clean run's but for the fault and restart events: the actor never
+    # dropped the sensor.
+    # sensor_kill_anywhere: no injected fault; the test SIGKILLs sensor 1 from outside at a moment
+    # it does not choose (once its checkpoint is past tick 100 + pid mod 150: between any two
+    # instructions, perhaps after its report of the tick has left). The record equals the clean
+    # run's but for the restart.
+    # Both: every report of the sensors (each report number once, whichever incarnation sent it;
+    # the counts carry over in the checkpoint) is taken exactly once.
+    if [ "$case_name" = sensor_restart ]; then
+      scenario 3 'faults:' '  report_timeout: 1.0' '  sensor_restarts: 2' '  inject:' \
+        '    - {sensor: 1, tick: 120, kind: kill}' '    - {sensor: 0, tick: 200, kind: kill}' \
+        '    - {sensor: 1, tick: 300, kind: kill}'
+    else
+      scenario 3 'faults:' '  report_timeout: 1.0' '  sensor_restarts: 1'
+    fi
+    sed -e "s/^  n_s: 2/  n_s: 3/" "$base" > "$tmp/clean.yaml"
+    "$ipas" run "$tmp/clean.yaml" --engine inproc --out "$tmp/clean" --no-plot --quiet > /dev/null || fail "clean in-process mission"
+    start=$(date +%s)
+    "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1 &
+    run=$!
+    if [ "$case_name" = sensor_kill_anywhere ]; then
+      want=$(( 100 + $$ % 150 )); killed=0
+      for _ in $(seq 3000); do
+        n=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["tick"])' "$tmp/d/checkpoint/sensor_1.json" 2>/dev/null || echo 0)
+        if [ "$n" -ge "$want" ]; then pkill -KILL -f "ipas_sensor_agent --scenario $tmp/.* --id 1 " && killed=1; break; fi
+        kill -0 "$run" 2>/dev/null || break
+        sleep 0.005
+      done
+      [ "$killed" -eq 1 ] || fail "the mission ended before sensor 1 could be killed"
+      echo "killed sensor 1 from outside at its checkpoint of tick $n"
+    fi
+    wait "$run"; rc=$?
+    [ "$rc" -eq 0 ] || { cat "$tmp/d.log"; tail -n 20 "$tmp"/d/logs/sensor_*.log; fail "distributed mission exit $rc"; }
+    [ $(( $(date +%s) - start )) -le 90 ] || fail "the mission took longer than its bound"
+    cmp="/usr/bin/python3 $src/tests/cli/record_compare.py"
+    if [ "$case_name" = sensor_restart ]; then
+      "$ipas" run "$tmp/s.yaml" --engine inproc --out "$tmp/i" --no-plot --quiet > /dev/null || fail "in-process mission"
+      $cmp "$tmp/d" "$tmp/i" --ignore engine --ignore dropped_samples || fail "record differs from in-process with the same faults"
+      cmp -s "$tmp/d/timeline.csv" "$tmp/i/timeline.csv" || fail "timelines differ"
+      for e in '"incarnation":1,"sensor":1,"t":6.0,"tick":120' '"incarnation":1,"sensor":0,"t":10.0,"tick":200' \
+               '"incarnation":2,"sensor":1,"t":15.0,"tick":300'; do
+        grep -q "\"event\":\"sensor_restart\",$e}" "$tmp/d/events.jsonl" || fail "the restart $e is not in the record"
+      done
+      grep -q "sensor 1: restarted 2 times" "$tmp/d.log" || { cat "$tmp/d.log"; fail "the launcher did not report the restarts"; }
+    else
+      grep -q '"event":"sensor_restart","incarnation":1,"sensor":1' "$tmp/d/events.jsonl" || fail "the restart is not in the record"
+      grep -q "sensor 1: restarted 1 time" "$tmp/d.log" || { cat "$tmp/d.log"; fail "the launcher did not report the restart"; }
+    fi
+    ! grep -q '"event":"membership"' "$tmp/d/events.jsonl" || fail "a restarted sensor was dropped"
+    $cmp "$tmp/d" "$tmp/clean" --ignore engine --ignore dropped_samples --ignore faults_injected \
+      --ignore sensor_restarts --skip-event fault --skip-event sensor_restart || fail "the restarted mission differs from the clean one"
+    /usr/bin/python3 - "$tmp/d" "$tmp/clean/summary.json" <<'PY' || fail "not every report was taken exactly once"
+import json, sys
+d = sys.argv[1]
+actor = json.load(open(f"{d}/actor.json"))
+sensors = [json.load(open(f"{d}/sensor_{k}.json")) for k in range(3)]
+clean = json.load(open(sys.argv[2]))
+reports = sum(s["reports"] for s in sensors)
+measurements = sum(s["measurements"] for s in sensors)
+dup = actor["dropped_samples"].get("duplicate", 0)
+print(f"published by the sensors (all incarnations): {reports} reports, {measurements} measurements; "
+      f"taken by the actor: {actor['reports_taken']} reports, {actor['measurement_reports_taken']} "
+      f"measurements; applied {actor['measurements_applied']} (clean run {clean['measurements_applied']}); "
+      f"{dup} copies refused as duplicates")
+ok = (actor["reports_taken"] == reports and actor["measurement_reports_taken"] == measurements and
+      actor["measurements_applied"] == clean["measurements_applied"])
 sys.exit(0 if ok else 1)
 PY
     ;;

@@ -183,10 +183,19 @@ std::vector<ProcessSpec> MissionProcesses(const HostPlan& plan, const MissionLau
     a.pass_restart_count = true;
     out.push_back(a);
   }
-  for (int k : plan.sensors)
-    out.push_back(spec("sensor " + std::to_string(k), "ipas_sensor_agent",
-                       {"--id", std::to_string(k), "--out",
-                        l.out_dir + "/sensor_" + std::to_string(k) + ".json"}));
+  for (int k : plan.sensors) {
+    std::vector<std::string> extra = {"--id", std::to_string(k), "--out",
+                                      l.out_dir + "/sensor_" + std::to_string(k) + ".json"};
+    if (l.sensor_restarts > 0) {
+      extra.push_back("--checkpoint");
+      extra.push_back(l.out_dir + "/checkpoint");
+    }
+    ProcessSpec s = spec("sensor " + std::to_string(k), "ipas_sensor_agent", extra);
+    s.restarts = l.sensor_restarts;
+    s.restart_args = {"--resume"};
+    s.pass_restart_count = true;
+    out.push_back(s);
+  }
   return out;
 }
 
@@ -284,6 +293,7 @@ LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& pla
   const auto t0 = Clock::now();
   ProcessGroup group;
   launch.actor_restarts = sc.kind == "ipast" && sc.faults.present ? sc.faults.actor_restarts : 0;
+  launch.sensor_restarts = sc.kind == "ipast" && sc.faults.present ? sc.faults.sensor_restarts : 0;
   for (const ProcessSpec& s : MissionProcesses(plan, launch)) {
     // DDS-Security: Fast DDS 2.9.1 sometimes never completes the authentication handshake of
     // two participants that discover each other at the same instant (measured: 1 run in 4 with

@@ -50,6 +50,8 @@ struct MissionLaunch {
   // > 0: the actor keeps its checkpoint in out_dir/checkpoint and is restarted (--resume) up to
   // this many times when it dies (scenario faults.actor_restarts).
   int actor_restarts = 0;
+  // Each sensor agent likewise (scenario faults.sensor_restarts).
+  int sensor_restarts = 0;
   bool progress = false;         // a live progress line on stderr (MissionWatch)
   // Each mission process's output (spdlog lines) goes to out_dir/logs/<name>.log.
 };

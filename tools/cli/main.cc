@@ -64,9 +64,11 @@ int Run(const std::string& scenario_file, const std::string& out, const CLI::Opt
     std::fprintf(stderr, "ipas: error: --realtime needs --engine dist\n");
     return kExitBadInput;
   }
-  if (dist.realtime_factor > 0.0 && sc.faults.present && sc.faults.actor_restarts > 0) {
-    std::fprintf(stderr, "ipas: error: faults.actor_restarts: actor checkpoints are for lockstep "
-                         "missions (no --realtime)\n");
+  if (dist.realtime_factor > 0.0 && sc.faults.present &&
+      (sc.faults.actor_restarts > 0 || sc.faults.sensor_restarts > 0)) {
+    std::fprintf(stderr, "ipas: error: faults.%s: checkpoints are for lockstep missions (no "
+                         "--realtime)\n",
+                 sc.faults.actor_restarts > 0 ? "actor_restarts" : "sensor_restarts");
     return kExitBadInput;
   }
   if (engine == "inproc" && dist.start_delay_s > 0.0) {

@@ -155,6 +155,7 @@ int RunIpastScenario(const config::Scenario& sc, const std::string& dir, bool qu
   setup.theta0 = config::TruthTheta(sc);
   setup.seed = sc.seed;
   setup.faults = sc.faults.inject;
+  setup.sensor_restarts = sc.faults.sensor_restarts;
   record::RunRecord rec(dir);
   rec.WriteScenario(config::ScenarioToYaml(sc));
   std::printf("ipas run %s (IPAST): N_G=%d N_P=%d N_S=%d lambda_1=%g planner=%s t_f=%g seed=%llu "
