@@ -132,6 +132,12 @@ case "$case_name" in
     [ "$rc" -eq 2 ] || fail "static realtime: exit $rc, want 2"
     "$ipas" run "$src/configs/ipast_illustrative.yaml" --engine inproc --realtime 2 --out "$tmp/ip" --no-plot >/dev/null 2>&1; rc=$?
     [ "$rc" -eq 2 ] || fail "inproc realtime: exit $rc, want 2"
+    # Checkpoints (restarts) are for lockstep: a realtime mission with restarts is refused.
+    for key in actor_restarts sensor_restarts; do
+      { cat "$src/configs/ipast_illustrative.yaml"; printf 'faults:\n  %s: 1\n' "$key"; } > "$tmp/restarts.yaml"
+      "$ipas" run "$tmp/restarts.yaml" --domain "$domain" --realtime 2 --out "$tmp/rr" --no-plot >/dev/null 2>"$tmp/rr.err"; rc=$?
+      [ "$rc" -eq 2 ] && grep -q "faults.$key: checkpoints are for lockstep missions" "$tmp/rr.err" || { cat "$tmp/rr.err"; fail "realtime with $key: exit $rc, want 2 with the reason"; }
+    done
     "$ipas" run "$src/configs/ipast_illustrative.yaml" --engine inproc --start-delay 1 --out "$tmp/ip" --no-plot >/dev/null 2>&1; rc=$?
     [ "$rc" -eq 2 ] || fail "inproc start delay: exit $rc, want 2"
     "$ipas" run "$src/configs/ipast_illustrative.yaml" --start-delay 25 --out "$tmp/ip" --no-plot >/dev/null 2>&1; rc=$?

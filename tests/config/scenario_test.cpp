@@ -367,9 +367,11 @@ TEST(Scenario, ActorFaultsAndRestartsAreReadValidatedAndRoundTrip) {
       "    - {process: actor, tick: 150, kind: kill}\n"
       "    - {process: actor, tick: 9, kind: stop, seconds: 0.5}\n"
       "    - {process: sensor, sensor: 0, tick: 60}\n"
-      "  actor_restarts: 2\n");
+      "  actor_restarts: 2\n"
+      "  sensor_restarts: 3\n");
   ASSERT_TRUE(s.faults.present);
   EXPECT_EQ(s.faults.actor_restarts, 2);
+  EXPECT_EQ(s.faults.sensor_restarts, 3);
   ASSERT_EQ(s.faults.inject.size(), 5u);
   EXPECT_EQ(s.faults.inject[0].process, "actor");
   EXPECT_TRUE(s.faults.inject[0].actor());
@@ -389,6 +391,7 @@ TEST(Scenario, ActorFaultsAndRestartsAreReadValidatedAndRoundTrip) {
   // THEN the resolved YAML keeps them and reads back the same
   const std::string y = ScenarioToYaml(s);
   EXPECT_NE(y.find("actor_restarts: 2"), std::string::npos) << y;
+  EXPECT_NE(y.find("sensor_restarts: 3"), std::string::npos) << y;
   EXPECT_NE(y.find("process: actor"), std::string::npos) << y;
   EXPECT_EQ(y.find("sensor: -1"), std::string::npos) << y;  // an actor item has no sensor
   const Scenario back = ParseScenario(y);
