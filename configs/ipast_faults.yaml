@@ -1,4 +1,4 @@
-# A fault demonstration (docs/PROTOCOL.md, Faults and actor restarts; docs/RELIABILITY.md): the
+# A fault demonstration (docs/PROTOCOL.md, Faults and restarts; docs/RELIABILITY.md): the
 # illustrative IPAST mission with 3 sensors; sensor 1 is killed at tick 150 (t = 7.5 s) and
 # dropped from the barrier, its basis reassigned; the actor is killed at the same tick, before it
 # has noticed, restarted from its checkpoint and resumes. `ipas run configs/ipast_faults.yaml`

@@ -58,7 +58,7 @@ struct Security {
   std::string dir;
 };
 
-// faults (kind: ipast; docs/PROTOCOL.md, Membership and Faults and actor restarts): the
+// faults (kind: ipast; docs/PROTOCOL.md, Membership and Faults and restarts): the
 // distributed actor's bound on waiting for a tick's reports before it marks the missing sensors
 // lost, and faults injected at chosen ticks (tests, demos).
 struct Faults {

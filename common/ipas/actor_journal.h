@@ -1,4 +1,4 @@
-// Actor checkpoints and restart (docs/PROTOCOL.md, Faults and actor restarts).
+// Actor checkpoints and restart (docs/PROTOCOL.md, Faults and restarts).
 //
 // The actor is a deterministic function of what it is given: per tick, the membership changes
 // and the reports (in canonical order). A checkpoint therefore has two parts:

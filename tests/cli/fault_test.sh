@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fault tests (docs/PROTOCOL.md, Membership and Faults and actor restarts), each during an IPAST
+# Fault tests (docs/PROTOCOL.md, Membership and Faults and restarts), each during an IPAST
 # mission over Fast DDS:
 #   fault_test.sh IPAS SRC CASE      CASE: sensor_kill | sensor_kill_liveliness | sensor_stop |
 #                                          field_death | actor_death |
