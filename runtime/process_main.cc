@@ -117,12 +117,13 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
                   estimation::ModeName(sc.ipast.network.mode));
     return 2;
   }
-  spdlog::info("{} on DDS domain {}, mission {} ({} discovery, {}), scenario {} (kind {}, seed {})",
+  spdlog::info("{} on DDS domain {}, mission {} ({} discovery, {}, waits at most {} s for a "
+               "peer), scenario {} (kind {}, seed {})",
                name, o.domain, o.mission,
                o.discovery_server.empty() ? "multicast" : "server " + o.discovery_server,
                o.realtime_factor > 0.0 ? "realtime x" + std::to_string(o.realtime_factor)
                                        : std::string("lockstep"),
-               sc.name, sc.kind, sc.seed);
+               o.wait_s, sc.name, sc.kind, sc.seed);
   // DDS-Security: the role's credentials from the scenario's security.dir (tools/make_security).
   if (sc.security.enabled) {
     const std::string role = takes_sensor_id ? "sensor_" + std::to_string(o.sensor_id)

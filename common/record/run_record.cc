@@ -289,7 +289,6 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
       {"measurements_applied", r.measurements_applied},
       {"faults_injected", r.faults.size()},
       {"actor_restarts", r.actor_restarts.size()},
-      {"sensor_restarts", r.sensor_restarts.size()},
       {"sensors_lost", std::count_if(r.membership.begin(), r.membership.end(),
                                      [](const MembershipEvent& m) { return !m.alive; })},
       {"sensors_rejoined", std::count_if(r.membership.begin(), r.membership.end(),
@@ -298,6 +297,8 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
       {"nonpositive_field_ticks", r.nonpositive_ticks.size()},
       {"variance_mode", sc.ipast.variance == estimation::VarianceMode::kExact ? "exact" : "paper"},
   };
+  // Only when there were any: summaries of missions without sensor restarts keep their form.
+  if (!r.sensor_restarts.empty()) j["sensor_restarts"] = r.sensor_restarts.size();
   AddGeometry(j, problem);
   return j;
 }

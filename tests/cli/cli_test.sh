@@ -142,6 +142,15 @@ case "$case_name" in
     [ "$rc" -eq 2 ] || fail "inproc start delay: exit $rc, want 2"
     "$ipas" run "$src/configs/ipast_illustrative.yaml" --start-delay 25 --out "$tmp/ip" --no-plot >/dev/null 2>&1; rc=$?
     [ "$rc" -eq 2 ] || fail "start delay beyond the wait: exit $rc, want 2"
+    "$ipas" run "$src/configs/ipast_illustrative.yaml" --wait 2 --start-delay 3 --out "$tmp/ip" --no-plot >/dev/null 2>"$tmp/sw.err"; rc=$?
+    [ "$rc" -eq 2 ] && grep -q "must be below the processes' wait, 2 s" "$tmp/sw.err" || fail "start delay beyond --wait: exit $rc, want 2 with the reason"
+    "$ipas" run "$src/configs/ipast_illustrative.yaml" --engine inproc --wait 5 --out "$tmp/ip" --no-plot >/dev/null 2>&1; rc=$?
+    [ "$rc" -eq 2 ] || fail "inproc --wait: exit $rc, want 2"
+    # run --wait reaches every process.
+    "$ipas" run "$src/configs/ipast_illustrative.yaml" --domain "$domain" --wait 45 --out "$tmp/w" --no-plot --quiet >/dev/null 2>&1 || fail "run --wait 45"
+    for p in field_sim actor sensor_0 sensor_1; do
+      grep -q "waits at most 45 s for a peer" "$tmp/w/logs/$p.log" || fail "$p was not given --wait 45"
+    done
     # The field simulator refuses a start delay its peers would not wait for.
     "$(dirname "$ipas")/../../bin/ipas_field_sim" --scenario "$src/configs/ipast_illustrative.yaml" --wait 2 --start-delay 3 >/dev/null 2>&1; rc=$?
     [ "$rc" -eq 2 ] || fail "field sim start delay beyond --wait: exit $rc, want 2"

@@ -25,6 +25,7 @@
 #include "run_ipast.h"
 #include "run_static.h"
 #include "runtime/cli_numbers.h"
+#include "runtime/process_options.h"
 #include "study_ipast.h"
 #include "study_static.h"
 #include "transport/mission.h"
@@ -69,6 +70,17 @@ int Run(const std::string& scenario_file, const std::string& out, const CLI::Opt
     std::fprintf(stderr, "ipas: error: faults.%s: checkpoints are for lockstep missions (no "
                          "--realtime)\n",
                  sc.faults.actor_restarts > 0 ? "actor_restarts" : "sensor_restarts");
+    return kExitBadInput;
+  }
+  if (engine == "inproc" && dist.wait_s > 0.0) {
+    std::fprintf(stderr, "ipas: error: --wait needs --engine dist\n");
+    return kExitBadInput;
+  }
+  if (const double wait = dist.wait_s > 0.0 ? dist.wait_s : ipas::runtime::ProcessOptions{}.wait_s;
+      dist.start_delay_s >= wait) {
+    std::fprintf(stderr, "ipas: error: --start-delay %g must be below the processes' wait, %g s "
+                         "(--wait): they would give up on each other first\n",
+                 dist.start_delay_s, wait);
     return kExitBadInput;
   }
   if (engine == "inproc" && dist.start_delay_s > 0.0) {
@@ -165,15 +177,21 @@ int main(int argc, char** argv) {
   double realtime = 0.0;
   run->add_option("--realtime", realtime,
                   "Realtime mode with this factor, simulated s per wall s (--engine dist; IPAST "
-                  "with estimation.mode centralized, no actor restarts): ticks on a wall-clock "
+                  "with estimation.mode centralized, no restarts): ticks on a wall-clock "
                   "timer, nobody waits, not deterministic (default: lockstep)")
       ->check(NumberIn(CliRanges::realtime));
   double start_delay = 0.0;
   run->add_option("--start-delay", start_delay,
                   "Hold tick 0 this many seconds once every process has matched, so that a "
                   "monitor (or any reader) joining the domain discovers the mission first "
-                  "(--engine dist; below the processes' 20 s wait)")
-      ->check(NumberIn(ipas::util::Range::Closed(0.0, 19.0)));
+                  "(--engine dist; below the processes' wait, 20 s unless --wait)")
+      ->check(NumberIn(ipas::util::Range::Closed(0.0, 3600.0)));
+  double run_wait = 0.0;
+  run->add_option("--wait", run_wait,
+                  "Each process's bound on a wait for a peer (s; --engine dist; default the "
+                  "processes' own, 20 s): larger missions, slower hosts or restarted processes "
+                  "may need more")
+      ->check(NumberIn(CliRanges::wait_s));
 
   std::string launch_host, launch_scenario, launch_out;
   int launch_domain = -1;
@@ -208,7 +226,7 @@ int main(int argc, char** argv) {
       ->check(NumberIn(CliRanges::wait_s));
   launch->add_option("--realtime", launch_realtime,
                      "Realtime mode with this factor (IPAST with estimation.mode centralized, no "
-                     "actor restarts; default: lockstep)")
+                     "restarts; default: lockstep)")
       ->check(NumberIn(CliRanges::realtime));
   launch->add_option("--start-delay", launch_delay,
                      "On the field simulator's host: hold tick 0 this many seconds once every "
@@ -328,6 +346,7 @@ int main(int argc, char** argv) {
       dist.quiet = quiet;
       dist.realtime_factor = realtime;
       dist.start_delay_s = start_delay;
+      dist.wait_s = run_wait;
       ipas::cli::RequireFreshOut(out, force);
       return Run(scenario, out, *seed_opt, seed, !no_plot, engine, dist);
     }
