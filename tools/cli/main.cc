@@ -55,6 +55,26 @@ using ipas::runtime::IntegerIn;
 using ipas::runtime::NumberIn;
 using ipas::runtime::SeedValue;
 
+// What a distributed mission (run --engine dist, launch) refuses of its options with this
+// scenario: 0, or kExitBadInput with the reason on stderr.
+int CheckDistributed(const ipas::config::Scenario& sc, const ipas::cli::DistOptions& dist) {
+  if (dist.realtime_factor > 0.0 && sc.faults.present &&
+      (sc.faults.actor_restarts > 0 || sc.faults.sensor_restarts > 0)) {
+    std::fprintf(stderr, "ipas: error: faults.%s: checkpoints are for lockstep missions (no "
+                         "--realtime)\n",
+                 sc.faults.actor_restarts > 0 ? "actor_restarts" : "sensor_restarts");
+    return kExitBadInput;
+  }
+  if (const double wait = dist.wait_s > 0.0 ? dist.wait_s : ipas::runtime::ProcessOptions{}.wait_s;
+      dist.start_delay_s >= wait) {
+    std::fprintf(stderr, "ipas: error: --start-delay %g must be below the processes' wait, %g s "
+                         "(--wait): they would give up on each other first\n",
+                 dist.start_delay_s, wait);
+    return kExitBadInput;
+  }
+  return 0;
+}
+
 int Run(const std::string& scenario_file, const std::string& out, const CLI::Option& seed_opt,
         std::uint64_t seed, bool plot, const std::string& engine,
         const ipas::cli::DistOptions& dist) {
@@ -65,24 +85,11 @@ int Run(const std::string& scenario_file, const std::string& out, const CLI::Opt
     std::fprintf(stderr, "ipas: error: --realtime needs --engine dist\n");
     return kExitBadInput;
   }
-  if (dist.realtime_factor > 0.0 && sc.faults.present &&
-      (sc.faults.actor_restarts > 0 || sc.faults.sensor_restarts > 0)) {
-    std::fprintf(stderr, "ipas: error: faults.%s: checkpoints are for lockstep missions (no "
-                         "--realtime)\n",
-                 sc.faults.actor_restarts > 0 ? "actor_restarts" : "sensor_restarts");
-    return kExitBadInput;
-  }
   if (engine == "inproc" && dist.wait_s > 0.0) {
     std::fprintf(stderr, "ipas: error: --wait needs --engine dist\n");
     return kExitBadInput;
   }
-  if (const double wait = dist.wait_s > 0.0 ? dist.wait_s : ipas::runtime::ProcessOptions{}.wait_s;
-      dist.start_delay_s >= wait) {
-    std::fprintf(stderr, "ipas: error: --start-delay %g must be below the processes' wait, %g s "
-                         "(--wait): they would give up on each other first\n",
-                 dist.start_delay_s, wait);
-    return kExitBadInput;
-  }
+  if (const int rc = CheckDistributed(sc, dist); rc != 0) return rc;
   if (engine == "inproc" && dist.start_delay_s > 0.0) {
     std::fprintf(stderr, "ipas: error: --start-delay needs --engine dist\n");
     return kExitBadInput;
@@ -369,12 +376,8 @@ int main(int argc, char** argv) {
       dist.wait_s = launch_wait;
       dist.realtime_factor = launch_realtime;
       dist.start_delay_s = launch_delay;
-      if (launch_delay >= (launch_wait > 0.0 ? launch_wait : 20.0)) {
-        std::fprintf(stderr, "ipas: error: --start-delay %g must be below --wait %g\n",
-                     launch_delay, launch_wait > 0.0 ? launch_wait : 20.0);
-        return kExitBadInput;
-      }
       dist.quiet = launch_quiet;
+      if (const int rc = CheckDistributed(sc, dist); rc != 0) return rc;
       const std::string base = "runs/" + ipas::record::MakeRunId(sc.name, sc.seed);
       if (!plan.AssemblesRecord()) {
         return ipas::cli::LaunchHostProcesses(
