@@ -43,6 +43,8 @@ ipast:
 #     report_timeout: 2.0    # s: a live sensor without its report of a tick is lost at that tick
 #     actor_restarts: 0      # 0..100: the launcher restarts a dead actor from its checkpoint
 #                            # (runs/<id>/checkpoint/; lockstep only)
+#     sensor_restarts: 0     # 0..100 per sensor: the launcher restarts a dead sensor agent
+#                            # from its checkpoint (checkpoint/sensor_<k>.json; lockstep only)
 #     inject:                # at chosen ticks >= 1
 #       - {sensor: 1, tick: 120, kind: kill}               # kill | stop (then seconds: S)
 #       - {process: actor, tick: 150, kind: kill}          # needs actor_restarts >= 1
