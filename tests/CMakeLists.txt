@@ -16,6 +16,7 @@ endfunction()
 
 ipas_add_test(field/basis_test.cpp)
 ipas_add_test(planning/graph_search_test.cpp)
+ipas_add_test(planning/assignment_test.cpp)
 ipas_add_test(estimation/static_estimator_test.cpp)
 ipas_add_test(ipas/ipas_test.cpp)
 ipas_add_test(ipas/baselines_test.cpp)

@@ -1,5 +1,6 @@
 # ipas_planning: may include util/ and field/ only (not estimation/, its sibling on field).
 add_library(ipas_planning STATIC
+  assignment.cc
   graph_search.cc
   no_wait_graph.cc
   time_expanded.cc
