@@ -281,6 +281,11 @@ util::OptionProblems CheckScenarioKeys(const Scenario& s) {
   if (n_p_ok) Add(CheckTruth(s.truth, s.basis.n_p), truth, &out);
   if (n_r_ok) CheckStartGoal(s, &out);
   const bool tv = s.kind == "ipast";
+  if (!tv && s.ipast.assignment != planning::AssignmentRule::kIndex)
+    out.push_back({"sensors.assignment", std::string("must be index with kind: ipas (static IPAS "
+                                                     "places its sensors anew every iteration), "
+                                                     "got '") +
+                                             planning::AssignmentName(s.ipast.assignment) + "'"});
   if (!tv && s.ipast.network.mode != estimation::EstimationMode::kCentralized)
     out.push_back({"estimation.mode", std::string("must be centralized with kind: ipas (the "
                                                   "network modes run with kind: ipast), got '") +

@@ -33,6 +33,13 @@ void ParseFieldAndSensors(Section& root, Scenario& s) {
                    : init == "random" ? InitialPlacement::kRandom
                                       : InitialPlacement::kStart;
   s.ipas.placement_seed = sen.Seed("placement_seed", s.ipas.placement_seed);
+  using planning::AssignmentRule;
+  const std::string rule =
+      sen.Choice("assignment", planning::AssignmentName(s.ipast.assignment),
+                 {"index", "nearest", "min_total", "min_max"});
+  for (AssignmentRule r : {AssignmentRule::kIndex, AssignmentRule::kNearest,
+                           AssignmentRule::kMinTotal, AssignmentRule::kMinMax})
+    if (rule == planning::AssignmentName(r)) s.ipast.assignment = r;
   RequireValidSoFar(s);
   fld.Finish();
   sen.Finish();
@@ -135,6 +142,10 @@ void EmitProblem(YAML::Emitter& e, const Scenario& s) {
   e << YAML::Key << "noise_std" << YAML::Value << s.basis.noise_std;
   e << YAML::Key << "initial" << YAML::Value << InitialName(s.ipas.initial);
   e << YAML::Key << "placement_seed" << YAML::Value << s.ipas.placement_seed;
+  // Written only when it is not the default, so that records of missions without it keep their
+  // form.
+  if (s.ipast.assignment != planning::AssignmentRule::kIndex)
+    e << YAML::Key << "assignment" << YAML::Value << planning::AssignmentName(s.ipast.assignment);
   e << YAML::EndMap;
   e << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.start_col
     << s.start_row << YAML::EndSeq;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "ipas/ipast_planning.h"
+#include "planning/assignment.h"
 #include "util/check.h"
 
 namespace ipas {
@@ -117,19 +118,28 @@ ReconfigRecord ActorNode::Reconfigure(int tick, const std::vector<int>& path) {
     rec.bases.push_back(keyed[i].second);
     rec.influence.push_back(keyed[i].first);
   }
-  // The i-th live sensor serves L[i]; the others hold their station. Every sensor waits for
-  // t_rd. A lost sensor gets no command.
-  int slot = 0;
-  for (int k = 0; k < options_.n_s; ++k) {
-    if (!alive_[k]) continue;
+  // Which live sensor serves which L[i] (sensors.assignment; index: the i-th live sensor, as
+  // the dissertation does), by the length of its shortest path on G to the target; the others
+  // hold their station. Every sensor waits for t_rd. A lost sensor gets no command.
+  std::vector<int> targets(nl);
+  Eigen::MatrixXd distance(live.size(), nl);
+  for (int i = 0; i < nl; ++i) {
+    targets[i] = problem_.grid.Nearest(problem_.basis.centre(rec.bases[i]));
+    for (std::size_t a = 0; a < live.size(); ++a)
+      distance(a, i) = problem_.grid.ManhattanSteps(sensor_vertex_[live[a]], targets[i]);
+  }
+  const std::vector<int> task_agent = planning::Assign(distance, options_.assignment);
+  std::vector<int> slot_of(live.size(), -1);
+  for (int i = 0; i < nl; ++i) slot_of[task_agent[i]] = i;
+  for (std::size_t a = 0; a < live.size(); ++a) {
+    const int k = live[a];
     SensorCommand c;
     c.sensor_id = k;
     c.issued_tick = tick;
     c.arrive_tick = rec.done_tick;
-    if (slot < nl) {
-      c.assigned_basis = rec.bases[slot];
-      c.target_vertex = problem_.grid.Nearest(problem_.basis.centre(rec.bases[slot]));
-      ++slot;
+    if (slot_of[a] >= 0) {
+      c.assigned_basis = rec.bases[slot_of[a]];
+      c.target_vertex = targets[slot_of[a]];
     } else {
       c.assigned_basis = sensor_basis_[k];
       c.target_vertex = sensor_vertex_[k];

@@ -9,6 +9,7 @@
 #include "estimation/network.h"
 #include "estimation/path_variance.h"
 #include "ipas/ipas.h"
+#include "planning/assignment.h"
 
 namespace ipas {
 
@@ -31,6 +32,9 @@ struct IpastOptions {
   estimation::VarianceMode variance = estimation::VarianceMode::kPaper;
   InitialPlacement initial = InitialPlacement::kSpread;
   std::uint64_t placement_seed = 0;
+  // Which live sensor goes to which reconfiguration target (sensors.assignment): index (the
+  // dissertation's), nearest, min_total or min_max by the shortest-path length on G.
+  planning::AssignmentRule assignment = planning::AssignmentRule::kIndex;
   // estimation.{mode, rounds, graph, radius, kcf_gain}: centralized (the actor's filter above,
   // with `update`) or a sensor network with the actor as node n_s (docs/PROTOCOL.md, Consensus over DDS).
   estimation::NetworkOptions network;

@@ -98,4 +98,17 @@ void InitialIpastPlacement(const StaticProblem& pb, const IpastOptions& options,
   *sensors = std::move(s0);
 }
 
+std::vector<double> SensorDistances(const field::Grid& grid, const IpastMissionResult& r) {
+  std::vector<int> at = r.initial_sensors;
+  std::vector<double> d(at.size(), 0.0);
+  for (const ReconfigRecord& rc : r.reconfigs)
+    for (const SensorCommand& c : rc.commands) {
+      const auto k = static_cast<std::size_t>(c.sensor_id);
+      if (k >= at.size() || c.target_vertex == kStandDown) continue;
+      d[k] += grid.delta() * grid.ManhattanSteps(at[k], c.target_vertex);
+      at[k] = c.target_vertex;
+    }
+  return d;
+}
+
 }  // namespace ipas

@@ -79,6 +79,10 @@ struct IpastSetup {
 // engine fills it the same way.
 void CollectActorOutcome(const ActorNode& actor, int final_tick, IpastMissionResult* res);
 
+// Each sensor's distance travelled (workspace units): from its initial vertex through every
+// commanded target, along shortest paths on G (the 4-neighbour grid: Manhattan steps x spacing).
+std::vector<double> SensorDistances(const field::Grid& grid, const IpastMissionResult& r);
+
 // s_0 of IPAST: N_S sensors (InitialSensors, padded to N_S) and the basis each one identifies.
 void InitialIpastPlacement(const StaticProblem& problem, const IpastOptions& options,
                            std::vector<int>* sensors, std::vector<int>* bases);

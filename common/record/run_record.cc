@@ -7,6 +7,7 @@
 #include <ctime>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -299,6 +300,11 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
   };
   // Only when there were any: summaries of missions without sensor restarts keep their form.
   if (!r.sensor_restarts.empty()) j["sensor_restarts"] = r.sensor_restarts.size();
+  // What the sensors travelled (sensors.assignment decides who goes where).
+  const std::vector<double> distance = SensorDistances(problem.grid, r);
+  j["sensor_assignment"] = planning::AssignmentName(sc.ipast.assignment);
+  j["sensor_distance"] = distance;
+  j["sensor_distance_total"] = std::accumulate(distance.begin(), distance.end(), 0.0);
   AddGeometry(j, problem);
   return j;
 }

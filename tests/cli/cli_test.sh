@@ -101,6 +101,15 @@ case "$case_name" in
       /usr/bin/python3 "$src/tests/cli/record_compare.py" "$tmp/d_$name" "$tmp/i_$name" --ignore engine || fail "$name: distributed record differs from in-process"
       cmp -s "$tmp/d_$name/timeline.csv" "$tmp/i_$name/timeline.csv" || fail "$name: timelines differ"
     done
+    # Every sensor assignment rule (sensors.assignment), 4 sensors: the same invariant.
+    for rule in nearest min_total min_max; do
+      name="assign_$rule"
+      sed -e "s/^  n_s: 2/  n_s: 4/" -e "s/^  initial: spread .*/  initial: spread\n  assignment: $rule/" "$base" > "$tmp/$name.yaml"
+      "$ipas" run "$tmp/$name.yaml" --domain "$domain" --out "$tmp/d_$name" --no-plot --quiet > "$tmp/d_$name.log" 2>&1 || { cat "$tmp/d_$name.log"; fail "distributed $name"; }
+      "$ipas" run "$tmp/$name.yaml" --engine inproc --out "$tmp/i_$name" --no-plot --quiet > /dev/null || fail "in-process $name"
+      /usr/bin/python3 "$src/tests/cli/record_compare.py" "$tmp/d_$name" "$tmp/i_$name" --ignore engine || fail "$name: distributed record differs from in-process"
+      grep -q "\"sensor_assignment\": \"$rule\"" "$tmp/d_$name/summary.json" || fail "$name: the rule is not in the record"
+    done
     sleep 0.5
     if pgrep -f "ipas_(field_sim|actor|sensor_agent) --scenario $tmp" >/dev/null; then fail "a mission process outlived the mission"; fi
     kill "$watcher"; wait "$watcher" 2>/dev/null

@@ -358,6 +358,24 @@ TEST(Scenario, FaultsAreReadValidatedAndRoundTrip) {
   for (const BadFault& b : cases) EXPECT_EQ(Refusal(b.yaml), b.message) << b.yaml;
 }
 
+TEST(Scenario, SensorAssignmentIsReadRefusedWhereItCannotApplyAndWrittenOnlyWhenChosen) {
+  EXPECT_EQ(ParseScenario("kind: ipast").ipast.assignment, planning::AssignmentRule::kIndex);
+  for (const char* rule : {"index", "nearest", "min_total", "min_max"}) {
+    const Scenario s = ParseScenario(std::string("kind: ipast\nsensors: {assignment: ") + rule + "}");
+    EXPECT_STREQ(planning::AssignmentName(s.ipast.assignment), rule);
+    const std::string y = ScenarioToYaml(s);
+    // The default is not written: records of missions that do not choose keep their form.
+    EXPECT_EQ(y.find("assignment:") != std::string::npos, std::string(rule) != "index") << y;
+    EXPECT_EQ(ParseScenario(y).ipast.assignment, s.ipast.assignment);
+  }
+  EXPECT_EQ(Refusal("kind: ipast\nsensors: {assignment: hungarian}"),
+            "sensors.assignment: must be one of index | nearest | min_total | min_max, got "
+            "'hungarian'");
+  EXPECT_EQ(Refusal("kind: ipas\nsensors: {assignment: nearest}"),
+            "sensors.assignment: must be index with kind: ipas (static IPAS places its sensors "
+            "anew every iteration), got 'nearest'");
+}
+
 TEST(Scenario, ActorFaultsAndRestartsAreReadValidatedAndRoundTrip) {
   // GIVEN actor kills, an actor stop and a sensor kill, with actor_restarts written after inject
   const Scenario s = ParseScenario(
