@@ -16,6 +16,8 @@ sensors:
   n_s: 2
   noise_std: 0.1
   initial: spread        # N_S sensors at the grid points nearest evenly spread basis centres
+  # assignment: index     # which sensor serves which reconfiguration target: index (default,
+  #                       # the dissertation's) | nearest | min_total | min_max (docs/ALGORITHMS.md)
 start: [0, 0]
 goal: [19, 19]
 estimation: {lambda_0: 1000.0}
