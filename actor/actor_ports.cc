@@ -75,6 +75,16 @@ bool Ports::Await(mission::Input in, std::chrono::milliseconds slice) {
     if (!held_clock_) held_clock_ = clock_r.Take(slice);
     return held_clock_.has_value();
   }
+  // Reports (lockstep) wake on the consensus inbox too: a restarted sensor asks for this node's
+  // estimate before it reports (state transfer), so it must be answered while waiting.
+  if (link && !held_report_) {
+    const std::chrono::milliseconds part = slice / 5;
+    for (int i = 0; i < 5 && !held_report_; ++i) {
+      held_report_ = report_r.TakeFrom(part);
+      if (!held_report_ && link->Await(std::chrono::milliseconds(0))) return true;
+    }
+    return held_report_.has_value();
+  }
   if (!held_report_) held_report_ = report_r.TakeFrom(slice);
   return held_report_.has_value();
 }

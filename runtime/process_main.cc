@@ -106,10 +106,17 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
     spdlog::error("--realtime: static IPAS (kind: ipas) has no clock; lockstep only");
     return 2;
   }
-  if (!o.checkpoint_dir.empty() && (sc.kind != "ipast" || o.realtime_factor > 0.0 ||
-                                    sc.ipast.network.mode != estimation::EstimationMode::kCentralized)) {
-    spdlog::error("--checkpoint: checkpoints are for IPAST in lockstep with "
-                  "estimation.mode centralized");
+  // A sensor's checkpoint also serves icf and kcf (its filter's prior comes by state transfer).
+  const estimation::EstimationMode mode = sc.ipast.network.mode;
+  const bool sensor_network = std::string(name) == "ipas_sensor_agent" &&
+                              (mode == estimation::EstimationMode::kIcf ||
+                               mode == estimation::EstimationMode::kKcf);
+  if (!o.checkpoint_dir.empty() &&
+      (sc.kind != "ipast" || o.realtime_factor > 0.0 ||
+       (mode != estimation::EstimationMode::kCentralized && !sensor_network))) {
+    spdlog::error(std::string("--checkpoint: checkpoints are for IPAST in lockstep with "
+                              "estimation.mode centralized") +
+                  (std::string(name) == "ipas_sensor_agent" ? ", icf or kcf" : ""));
     return 2;
   }
   if (o.realtime_factor > 0.0 && sc.ipast.network.mode != estimation::EstimationMode::kCentralized) {

@@ -190,10 +190,25 @@ inline constexpr int kMaxWireNp = 100;
 
 inline msg::ConsensusMessage ToWire(const mission::ConsensusEnvelope& e) {
   namespace est = ipas::estimation;
-  const est::NetworkMessage& m = *e.message;
   msg::ConsensusMessage w;
   w.from(e.from);
   w.to(e.to);
+  if (e.kind != mission::ConsensusKind::kRound) {
+    w.step(e.step);
+    w.round(0);
+    if (e.kind == mission::ConsensusKind::kStateRequest) {
+      w.kind(msg::CONSENSUS_STATE_REQUEST);
+      w.n_p(0);
+      return w;
+    }
+    const est::NodeEstimate& s = *e.estimate;
+    w.kind(msg::CONSENSUS_STATE_REPLY);
+    w.n_p(static_cast<int32_t>(s.mean.size()));
+    w.matrix(est::PackUpper(s.covariance));
+    w.vec_a(std::vector<double>(s.mean.data(), s.mean.data() + s.mean.size()));
+    return w;
+  }
+  const est::NetworkMessage& m = *e.message;
   if (m.mode == est::EstimationMode::kIcf) {
     w.kind(msg::CONSENSUS_ICF);
     w.step(m.icf.step);
@@ -229,15 +244,31 @@ inline mission::ConsensusEnvelope FromWire(const msg::ConsensusMessage& w,
   auto finite = [](const std::vector<double>& v) {
     return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
   };
+  auto vec = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  if (w.kind() == msg::CONSENSUS_STATE_REQUEST) {
+    e.kind = mission::ConsensusKind::kStateRequest;
+    // A request carries no numbers; one that does is not ours: to nobody, so dropped.
+    if (w.n_p() != 0 || !w.matrix().empty() || !w.vec_a().empty() || !w.vec_b().empty()) e.to = -1;
+    return e;
+  }
+  if (w.kind() == msg::CONSENSUS_STATE_REPLY) {
+    e.kind = mission::ConsensusKind::kStateReply;
+    if (w.n_p() != n_p || w.matrix().size() != tri ||
+        w.vec_a().size() != static_cast<std::size_t>(n_p) || !w.vec_b().empty() ||
+        !finite(w.matrix()) || !finite(w.vec_a()))
+      return e;
+    e.estimate = est::NodeEstimate{e.from, vec(w.vec_a()), est::UnpackUpper(w.matrix(), n_p)};
+    return e;
+  }
   const bool icf = w.kind() == msg::CONSENSUS_ICF;
-  if (icf != (mode == est::EstimationMode::kIcf) || w.n_p() != n_p || w.matrix().size() != tri ||
+  if ((!icf && w.kind() != msg::CONSENSUS_KCF) || icf != (mode == est::EstimationMode::kIcf) ||
+      w.n_p() != n_p || w.matrix().size() != tri ||
       w.vec_a().size() != static_cast<std::size_t>(n_p) ||
       w.vec_b().size() != (icf ? 0u : static_cast<std::size_t>(n_p)) || !finite(w.matrix()) ||
       !finite(w.vec_a()) || !finite(w.vec_b()))
     return e;
-  auto vec = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  };
   est::NetworkMessage m;
   m.mode = mode;
   if (icf) {

@@ -70,6 +70,13 @@ class Ports final : public runtime::Logged<mission::SensorPorts>, public runtime
   bool Await(mission::Input in, std::chrono::milliseconds slice) override {
     switch (in) {
       case mission::Input::kTickDone:
+        // In a network mode this wait wakes on the consensus inbox too: a restarted sensor asks
+        // for this node's estimate before it reports, and so before this tick-done can come.
+        if (link) {
+          for (int i = 0; i < 5; ++i)
+            if (done_r.Await(slice / 5) || link->Await(std::chrono::milliseconds(0))) return true;
+          return false;
+        }
         return done_r.Await(slice);
       case mission::Input::kConsensus:
         return link->Await(slice);

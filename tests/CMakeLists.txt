@@ -59,6 +59,7 @@ ipas_add_test(ipas/static_nodes_test.cpp)
 ipas_add_test(ipas/validate_test.cpp)
 ipas_add_test(ipas/report_ledger_test.cpp)
 ipas_add_test(ipas/sensor_restart_test.cpp)
+ipas_add_test(ipas/consensus_restart_test.cpp)
 ipas_add_test(ipas/actor_checkpoint_test.cpp)
 ipas_add_test(ipas/actor_journal_file_test.cpp)
 ipas_add_test(ipas/actor_replay_test.cpp)
@@ -156,13 +157,13 @@ set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEO
 # a sensor hang (SIGSTOP) that is lost and rejoins, the field simulator or the actor killed
 # (everyone ends with that reason), the actor killed and restarted from its checkpoint (at chosen
 # ticks, or from outside), sensors killed and restarted from their checkpoints (at chosen ticks, or
-# from outside), the launcher SIGKILLed (its children end with it), the record on a full
+# from outside), sensors killed and restarted in an ICF mission (state transfer), the launcher SIGKILLed (its children end with it), the record on a full
 # disk (exit 5, the file and the reason named, the record marked incomplete). Each also checks
 # that /dev/shm keeps nothing of the mission (tests/cli/shm_check.py).
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131
                     actor_restart:133 actor_kill_anywhere:134 sensor_kill_liveliness:135
                     faults_demo:136 launcher_kill:137 full_disk:138 sensor_restart:139
-                    sensor_kill_anywhere:140)
+                    sensor_kill_anywhere:140 consensus_restart:141)
   string(REPLACE ":" ";" cd ${case_domain})
   list(GET cd 0 fault_case)
   list(GET cd 1 fault_domain)

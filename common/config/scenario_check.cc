@@ -186,17 +186,52 @@ void CheckStartGoal(const Scenario& s, OptionProblems* out) {
   if (ok && s.StartVertex() == s.GoalVertex()) out->push_back({"goal", "must differ from start"});
 }
 
+OptionProblems CheckNetworkFaults(const Faults& f, const std::string& mode, const KeyNamer& name);
+
 void CheckFaultsSection(const Scenario& s, bool ipast_ok, bool n_s_ok, OptionProblems* out) {
   if (!s.faults.present) return;
   if (s.kind != "ipast") {
     out->push_back({"faults", "is only allowed with kind: ipast"});
-  } else if (s.ipast.network.mode != estimation::EstimationMode::kCentralized) {
-    out->push_back(
-        {"faults", "needs estimation.mode: centralized (a consensus round cannot lose a node)"});
+  } else if (s.ipast.network.mode == estimation::EstimationMode::kLocal) {
+    out->push_back({"faults", "needs estimation.mode: centralized, icf or kcf (a local node has "
+                              "no neighbours to take a restarted sensor's state from)"});
   } else if (ipast_ok && n_s_ok) {
     const KeyNamer path = util::Prefixed("faults.");
     Add(CheckFaults(s.faults, s.ipas.n_s, ToTicks(s.ipast).final_tick, path), path, out);
+    if (s.ipast.network.mode != estimation::EstimationMode::kCentralized)
+      Add(CheckNetworkFaults(s.faults, estimation::ModeName(s.ipast.network.mode), path), path,
+          out);
   }
+}
+
+// A consensus round cannot lose a node: in a network mode only sensor kills that a restart
+// (with state transfer) undoes, one sensor per tick (two rejoining neighbours would wait for
+// each other's estimates).
+OptionProblems CheckNetworkFaults(const Faults& f, const std::string& mode, const KeyNamer& name) {
+  OptionProblems out;
+  std::map<int, int> kills;       // by sensor
+  std::map<int, std::size_t> at;  // the kill of each tick
+  const std::string why = " in estimation.mode " + mode + " (a consensus round cannot lose a node)";
+  for (std::size_t i = 0; i < f.inject.size(); ++i) {
+    const SensorFault& x = f.inject[i];
+    const std::string item = "inject[" + std::to_string(i) + "].";
+    if (x.actor()) {
+      out.push_back({item + "process", "an actor fault is not supported" + why});
+    } else if (x.kind != "kill") {
+      out.push_back({item + "kind", "a " + x.kind + " is not supported" + why +
+                                        ": only sensor kills, which a restart undoes"});
+    } else if (++kills[x.sensor_id] > f.sensor_restarts) {
+      out.push_back({item + "sensor", "kill " + std::to_string(kills[x.sensor_id]) + " of sensor " +
+                                          std::to_string(x.sensor_id) + " has no restart left" +
+                                          why + ": " + util::NameOf(name, "sensor_restarts") +
+                                          " must be at least the number of kills of each sensor"});
+    } else if (!at.emplace(x.tick, i).second) {
+      out.push_back({item + "tick", "another sensor is killed at tick " + std::to_string(x.tick) +
+                                        " (inject[" + std::to_string(at[x.tick]) + "])" + why +
+                                        ": one restart per tick"});
+    }
+  }
+  return out;
 }
 }  // namespace
 

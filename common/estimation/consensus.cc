@@ -64,6 +64,19 @@ void SortAndCheckSenders(std::vector<Message>& received, const std::vector<int>&
   }
 }
 
+void CheckRestore(const char* who, int id, bool in_update, int n, int step,
+                  const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance) {
+  if (in_update)
+    throw std::logic_error(std::string(who) + " " + std::to_string(id) + ": Restore inside an update");
+  if (step < 0 || mean.size() != n || covariance.rows() != n || covariance.cols() != n)
+    throw std::invalid_argument(std::string(who) + " " + std::to_string(id) + ": Restore of step " +
+                                std::to_string(step) + " with sizes " +
+                                std::to_string(mean.size()) + ", " +
+                                std::to_string(covariance.rows()) + "x" +
+                                std::to_string(covariance.cols()) + " (n_p " + std::to_string(n) +
+                                ")");
+}
+
 }  // namespace
 
 CommGraph::CommGraph(int n) {
@@ -336,6 +349,71 @@ void IcfNode::FinishUpdate() {
   ++step_;
 }
 
+void IcfNode::Restore(int step, const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance) {
+  CheckRestore("IcfNode", id_, in_update_, model_.n_p(), step, mean, covariance);
+  theta_ = mean;
+  p_ = covariance;
+  j_ = SpdInverse(covariance);
+  step_ = step;
+  round_ = 0;
+}
+
+namespace {
+
+// Sorted by sender, checked: at least one, one size, no sender twice.
+int SortEstimates(std::vector<NodeEstimate>& e, const char* what) {
+  std::sort(e.begin(), e.end(),
+            [](const NodeEstimate& a, const NodeEstimate& b) { return a.from < b.from; });
+  if (e.empty()) throw std::invalid_argument(std::string(what) + ": no estimates");
+  const auto n = e.front().mean.size();
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (e[k].mean.size() != n || e[k].covariance.rows() != n || e[k].covariance.cols() != n ||
+        (k > 0 && e[k].from == e[k - 1].from))
+      throw std::invalid_argument(std::string(what) + ": estimate from " +
+                                  std::to_string(e[k].from) + " is a repeat or has sizes " +
+                                  std::to_string(e[k].mean.size()) + ", " +
+                                  std::to_string(e[k].covariance.rows()) + "x" +
+                                  std::to_string(e[k].covariance.cols()) + " (n_p " +
+                                  std::to_string(n) + ")");
+  }
+  return static_cast<int>(n);
+}
+
+}  // namespace
+
+NodeEstimate CombineIcfEstimates(std::vector<NodeEstimate> estimates) {
+  const int n = SortEstimates(estimates, "CombineIcfEstimates");
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd jx = Eigen::VectorXd::Zero(n);
+  for (const NodeEstimate& e : estimates) {
+    const Eigen::MatrixXd j_e = SpdInverse(e.covariance);
+    j += j_e;
+    jx += j_e * e.mean;
+  }
+  const double count = static_cast<double>(estimates.size());
+  j /= count;  // J = (1/n) sum_j P_j^-1
+  jx /= count;
+  NodeEstimate out;
+  out.mean = j.ldlt().solve(jx);
+  out.covariance = SpdInverse(j);
+  return out;
+}
+
+NodeEstimate CombineKcfEstimates(std::vector<NodeEstimate> estimates) {
+  const int n = SortEstimates(estimates, "CombineKcfEstimates");
+  NodeEstimate out;
+  out.mean = Eigen::VectorXd::Zero(n);
+  out.covariance = Eigen::MatrixXd::Zero(n, n);
+  for (const NodeEstimate& e : estimates) {
+    out.mean += e.mean;
+    out.covariance += e.covariance;
+  }
+  const double count = static_cast<double>(estimates.size());
+  out.mean /= count;
+  out.covariance = Symmetrised(out.covariance / count);
+  return out;
+}
+
 void RunConsensusRounds(const CommGraph& graph, const ConsensusWeights& weights,
                         std::vector<IcfNode>& nodes, int rounds) {
   const int n = graph.size();
@@ -392,6 +470,13 @@ void KcfNode::Predict() {
     throw std::logic_error("KcfNode " + std::to_string(id_) + ": Predict inside update " +
                            std::to_string(step_));
   PredictState(model_, theta_, p_, nullptr);  // P_i = A M_i A^T + Q, xbar_i = A xhat_i
+}
+
+void KcfNode::Restore(int step, const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance) {
+  CheckRestore("KcfNode", id_, in_update_, model_.n_p(), step, mean, covariance);
+  theta_ = mean;
+  p_ = covariance;
+  step_ = step;
 }
 
 KcfMessage KcfNode::BeginUpdate(const LocalMeasurement& m) {

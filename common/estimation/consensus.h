@@ -223,6 +223,10 @@ class IcfNode {
   const Eigen::VectorXd& mean() const { return theta_; }
   const Eigen::MatrixXd& covariance() const { return p_; }
   const Eigen::MatrixXd& information() const { return j_; }
+  // A rejoining node (state transfer): the posterior (x_i^+, J_i^+ = (P_i^+)^-1) of update
+  // `step` - 1, so that the next update is `step`. Only between updates (throws
+  // std::logic_error inside one, std::invalid_argument for wrong sizes or step < 0).
+  void Restore(int step, const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance);
 
  private:
   int id_;
@@ -292,6 +296,9 @@ class KcfNode {
   const Eigen::MatrixXd& covariance() const { return p_; }
   // gamma_i of the last update (0 before the first).
   double last_gamma() const { return last_gamma_; }
+  // A rejoining node (state transfer): the posterior (xhat_i, M_i) of update `step` - 1. As
+  // IcfNode::Restore.
+  void Restore(int step, const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance);
 
  private:
   int id_;
@@ -309,6 +316,24 @@ class KcfNode {
 // neighbours, FinishUpdate. Prediction stays with the caller.
 void RunKcfUpdate(const CommGraph& graph, std::vector<KcfNode>& nodes,
                   const std::vector<LocalMeasurement>& measurements);
+
+// State transfer to a rejoining node (docs/ALGORITHMS.md, Restarts by state transfer): a
+// node's posterior at the end of a step, as its neighbours hand it over.
+struct NodeEstimate {
+  int from = -1;
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;  // exactly symmetric
+};
+
+// The rejoining node's prior from its neighbours' estimates, combined in ascending `from`
+// (exactly symmetric covariance). Throws std::invalid_argument for none, mismatched sizes or a
+// sender twice.
+//   ICF, the average of the information pairs (covariance intersection with equal weights):
+//     J = (1/n) sum_j P_j^-1,   J x = (1/n) sum_j P_j^-1 x_j,   P = J^-1
+//   KCF, the average of the estimates and of the covariances:
+//     x = (1/n) sum_j x_j,   P = (1/n) sum_j P_j
+NodeEstimate CombineIcfEstimates(std::vector<NodeEstimate> estimates);
+NodeEstimate CombineKcfEstimates(std::vector<NodeEstimate> estimates);
 
 // Message sizes, for bytes-per-node accounting. A payload is a fixed header (sender, step, round,
 // n_p as 32-bit integers) plus 8 bytes per double; symmetric matrices count their upper triangle

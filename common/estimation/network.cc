@@ -149,6 +149,28 @@ const Eigen::MatrixXd& NetworkNode::covariance() const {
   return local_->covariance();
 }
 
+NodeEstimate NetworkNode::Estimate() const {
+  if (in_step_)
+    throw std::logic_error("NetworkNode " + std::to_string(id_) + ": no estimate inside a step");
+  return {id_, mean(), covariance()};
+}
+
+void NetworkNode::Adopt(int steps, const NodeEstimate& prior) {
+  if (in_step_ || local_)
+    throw std::logic_error("NetworkNode " + std::to_string(id_) + ": cannot adopt a prior " +
+                           (local_ ? "in mode local" : "inside a step"));
+  if (icf_) icf_->Restore(steps, prior.mean, prior.covariance);
+  if (kcf_) kcf_->Restore(steps, prior.mean, prior.covariance);
+  steps_ = steps;
+}
+
+NodeEstimate NetworkNode::Combine(EstimationMode mode, std::vector<NodeEstimate> estimates) {
+  if (mode == EstimationMode::kIcf) return CombineIcfEstimates(std::move(estimates));
+  if (mode == EstimationMode::kKcf) return CombineKcfEstimates(std::move(estimates));
+  throw std::invalid_argument(std::string("NetworkNode::Combine: no state transfer in mode ") +
+                              ModeName(mode));
+}
+
 long RunNetworkStep(const NetworkTopology& topology, std::vector<NetworkNode*>& nodes,
                     const std::vector<LocalMeasurement>& measurements) {
   const int n = topology.graph.size();

@@ -101,6 +101,20 @@ class NetworkNode {
   const Eigen::MatrixXd& covariance() const;
   // Steps finished since construction (one per filter step).
   int steps() const { return steps_; }
+  // State transfer (docs/ALGORITHMS.md, Restarts by state transfer): this node's posterior now,
+  // from = id(); and a rejoining node taking `prior` as its posterior of step `steps` - 1, as if
+  // it had finished `steps` steps. Both throw std::logic_error inside a step; a local node
+  // adopts nothing (it has no neighbours to take a state from).
+  NodeEstimate Estimate() const;
+  void Adopt(int steps, const NodeEstimate& prior);
+  // The prior of a rejoining node of `mode` (icf | kcf) from its neighbours' estimates
+  // (consensus.h, CombineIcfEstimates / CombineKcfEstimates).
+  static NodeEstimate Combine(EstimationMode mode, std::vector<NodeEstimate> estimates);
+  // A restarted node goes on counting where its predecessor stopped.
+  void RestoreCounts(long messages, long bytes) {
+    messages_sent_ = messages;
+    bytes_sent_ = bytes;
+  }
   long messages_sent() const { return messages_sent_; }
   long bytes_sent() const { return bytes_sent_; }
 

@@ -116,6 +116,15 @@ struct SensorRestart {
   int incarnation = 0;
 };
 
+// A restarted sensor in a network mode (icf | kcf) took the estimates of nodes `from` as of the
+// end of step tick-1 as its filter's prior before its report of `tick` (docs/PROTOCOL.md,
+// Restarts in the network modes).
+struct StateTransfer {
+  int sensor_id = 0;
+  int tick = 0;
+  std::vector<int> from;
+};
+
 // The reason recorded when a sensor's report of a tick did not come (in process: it was
 // killed; distributed: not within faults.report_timeout).
 inline constexpr char kNoReport[] = "no report";

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,7 @@ struct IpastMissionResult {
   std::vector<SensorFault> faults;  // what was injected (the record lists it)
   std::vector<ActorRestart> actor_restarts;
   std::vector<SensorRestart> sensor_restarts;  // in the order the actor took their first reports
+  std::vector<StateTransfer> state_transfers;  // network modes: one per sensor restart
   int dropped_reports = 0;
   // Referee (truth): incurred cost of the executed path, true optima from t = 0 with and
   // without waiting, and per plan the true cost of its path and the optimum from its start.
@@ -98,6 +100,9 @@ struct IpastTickView {
   const std::vector<const estimation::NetworkNode*>* sensor_filters = nullptr;
   const estimation::NetworkTopology* topology = nullptr;
   const std::vector<estimation::LocalMeasurement>* measurements = nullptr;
+  // The priors sensors restarted at this tick took by state transfer (sensor id, prior), before
+  // this tick's step.
+  std::vector<std::pair<int, estimation::NodeEstimate>> transfers;
 };
 using IpastObserver = std::function<void(const IpastTickView&)>;
 

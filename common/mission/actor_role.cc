@@ -100,7 +100,8 @@ bool ActorRole::MayRestart(int id) const {
 // without its report may still be restarted (faults.sensor_restarts), the bound on any wait for
 // a peer (a restarted sensor must start, match and resume first).
 double ActorRole::ReportBound() const {
-  if (!Timed()) return options_.wait_s;
+  // A network mode cannot lose a node: every report is waited for as long as any peer.
+  if (!Timed() || m_.networked()) return options_.wait_s;
   for (int id = 0; id < m_.n_s; ++id)
     if (core_->SensorAlive(id) && !Have(id) && MayRestart(id))
       return std::max(m_.report_timeout_s, options_.wait_s);
@@ -109,6 +110,8 @@ double ActorRole::ReportBound() const {
 
 void ActorRole::TakeLockstepReports() {
   UpdateLapsed();
+  // A restarted sensor asks for this node's estimate before it reports (state transfer).
+  if (ConsensusPort* c = ports_.Consensus()) step_.Serve(*c);
   while (std::optional<FromWriter<SensorReport>> r = ports_.TakeReport()) {
     const SensorReport& rep = r->sample;
     ++progress_;
@@ -124,10 +127,16 @@ void ActorRole::TakeLockstepReports() {
                    : core_->Plausible(rep) ? Reject::kOk
                                            : Reject::kInconsistent))
       continue;
-    if (rep.incarnation > ledger_.incarnations()[static_cast<std::size_t>(rep.sensor_id)])
+    if (rep.incarnation > ledger_.incarnations()[static_cast<std::size_t>(rep.sensor_id)]) {
       ports_.Warn("sensor " + std::to_string(rep.sensor_id) + " restarted (incarnation " +
                   std::to_string(rep.incarnation) + "): its report of tick " +
                   std::to_string(rep.tick) + " taken, its earlier incarnations' refused");
+      // A restarted network node reports only once it has its prior from the nodes the rule
+      // names on the step graph every node derives alike (the actor's copy is of step k-1).
+      if (m_.networked())
+        transfers_.push_back(
+            {rep.sensor_id, rep.tick, TransferSources(step_.topology(), rep.sensor_id, m_.n_s)});
+    }
     ledger_.Take(rep);
     sensor_writer_[rep.sensor_id] = r->writer;
     pending_[rep.tick].push_back(rep);
@@ -297,6 +306,7 @@ void ActorRole::Finish() {
   last_ = std::min(k_ - 1, m_.final_tick);
   outcome_ = core_->Outcome(last_);
   outcome_.ipast.sensor_restarts = ledger_.restarts();
+  outcome_.ipast.state_transfers = transfers_;
   const std::string& how = outcome_.how;
   StatusUpdate st;
   st.tick = last_;
@@ -383,6 +393,7 @@ std::optional<Progress> ActorRole::Step() {
       return std::nullopt;
     case Phase::kReports:
       TakeLockstepReports();
+      if (!step_.failure().empty()) return Fail(step_.failure());
       if (!Complete())
         return Progress::Waiting({Input::kReports, k_, ReportBound(), Peer::kField, 3.0, false});
       phase_ = Phase::kFault;

@@ -104,6 +104,7 @@ class ActorRole {
   std::vector<bool> lapsed_;
   std::vector<MembershipChange> changes_;             // this tick's, for the journal
   std::vector<JournalFault> journaled_faults_;
+  std::vector<StateTransfer> transfers_;
   TickDone done_msg_;
   std::size_t published_ = 0;
   int late_ = 0;

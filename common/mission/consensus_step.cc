@@ -18,6 +18,13 @@ est::NetworkTopology StepTopology(const est::NetworkOptions& options, const Stat
   return est::BuildTopology(options, NetworkPositions(problem, view.sensor_vertex, actor_vertex));
 }
 
+std::vector<int> TransferSources(const est::NetworkTopology& topology, int self, int actor_node) {
+  std::vector<int> from = topology.graph.size() > self ? topology.graph.Neighbours(self)
+                                                       : std::vector<int>{};
+  if (from.empty()) from.push_back(actor_node);
+  return from;
+}
+
 void ConsensusStep::Begin(est::NetworkNode* node, const est::LocalMeasurement& m,
                           const est::NetworkTopology& topology) {
   const est::NetworkTopology::Links links = topology.LinksOf(self_);
@@ -30,6 +37,11 @@ void ConsensusStep::Begin(est::NetworkNode* node, const est::LocalMeasurement& m
   step_ = -1;
   published_ = false;
   got_.clear();
+  // Messages kept between steps for a step already over are stale.
+  for (auto it = early_.begin(); it != early_.end() && it->first.first < node->steps();) {
+    dropped_ += static_cast<long>(it->second.size());
+    it = early_.erase(it);
+  }
 }
 
 bool ConsensusStep::Advance(ConsensusPort& port) {
@@ -61,6 +73,11 @@ bool ConsensusStep::Advance(ConsensusPort& port) {
       std::optional<ConsensusEnvelope> w = port.Take();
       if (!w) return false;
       ++moves_;
+      if (w->kind != ConsensusKind::kRound) {
+        Other(std::move(*w), port);
+        if (!failure_.empty()) return false;
+        continue;
+      }
       if (!w->message || w->to != self_) {
         ++dropped_;
         continue;
@@ -83,9 +100,128 @@ bool ConsensusStep::Advance(ConsensusPort& port) {
     published_ = false;
     ++round_;
   }
-  if (node_) node_->FinishStep();
+  if (node_) {
+    node_->FinishStep();
+    Save(*node_, port);
+  }
   node_ = nullptr;
+  return failure_.empty();
+}
+
+void ConsensusStep::Save(const est::NetworkNode& node, ConsensusPort& port) {
+  saved_ = node.Estimate();
+  saved_steps_ = node.steps();
+  AnswerHeld(port);
+}
+
+// A request for the end of step s is answered once this node has finished s steps + 1.
+bool ConsensusStep::Answer(const ConsensusEnvelope& request, ConsensusPort& port) {
+  if (!saved_ || request.step + 1 > saved_steps_) return false;
+  if (request.step + 1 < saved_steps_) {
+    ++dropped_;  // a repeat of a request answered before this node went on
+    return true;
+  }
+  ConsensusEnvelope reply{self_, request.from, request.step, 0, std::nullopt,
+                          ConsensusKind::kStateReply, saved_};
+  ++moves_;
+  if (!port.Send(request.from, reply)) failure_ = "cannot write a state reply";
   return true;
+}
+
+void ConsensusStep::AnswerHeld(ConsensusPort& port) {
+  std::vector<ConsensusEnvelope> still;
+  for (const ConsensusEnvelope& r : held_)
+    if (!Answer(r, port)) still.push_back(r);
+  held_ = std::move(still);
+}
+
+// A state request or reply taken from the port.
+void ConsensusStep::Other(ConsensusEnvelope&& w, ConsensusPort& port) {
+  if (w.to != self_ || w.step < 0) {
+    ++dropped_;
+    return;
+  }
+  if (w.kind == ConsensusKind::kStateRequest) {
+    if (!Answer(w, port)) held_.push_back(std::move(w));
+    return;
+  }
+  const bool wanted = rejoining_ && w.estimate && w.step == transfer_.step &&
+                      std::binary_search(transfer_.sources.begin(), transfer_.sources.end(),
+                                         w.from) &&
+                      std::none_of(transfer_.given.begin(), transfer_.given.end(),
+                                   [&](const est::NodeEstimate& e) { return e.from == w.from; });
+  if (!wanted) {
+    ++dropped_;  // malformed, unasked for, or a second reply to a repeated request
+    return;
+  }
+  w.estimate->from = w.from;
+  transfer_.given.push_back(std::move(*w.estimate));
+}
+
+// A round's message between steps: kept for its step.
+void ConsensusStep::Keep(ConsensusEnvelope&& w) {
+  if (!w.message || w.to != self_) {
+    ++dropped_;
+    return;
+  }
+  early_[{w.step, w.round}].push_back(std::move(*w.message));
+}
+
+void ConsensusStep::Serve(ConsensusPort& port) {
+  while (std::optional<ConsensusEnvelope> w = port.Take()) {
+    ++moves_;
+    if (w->kind == ConsensusKind::kRound) {
+      Keep(std::move(*w));
+    } else {
+      Other(std::move(*w), port);
+    }
+  }
+}
+
+void ConsensusStep::BeginTransfer(est::NetworkNode* node, int step, std::vector<int> sources) {
+  rejoining_ = node;
+  requested_ = false;
+  transfer_ = {};
+  transfer_.step = step;
+  transfer_.sources = std::move(sources);
+}
+
+bool ConsensusStep::AdvanceTransfer(ConsensusPort& port) {
+  if (!rejoining_) return true;
+  if (!requested_) {
+    for (int j : transfer_.sources) {
+      if (std::any_of(transfer_.given.begin(), transfer_.given.end(),
+                      [&](const est::NodeEstimate& e) { return e.from == j; }))
+        continue;
+      ++moves_;
+      if (!port.Send(j, {self_, j, transfer_.step, 0, std::nullopt,
+                         ConsensusKind::kStateRequest, std::nullopt})) {
+        failure_ = "cannot write a state request";
+        return false;
+      }
+    }
+    requested_ = true;
+  }
+  Serve(port);
+  if (!failure_.empty() || transfer_.given.size() < transfer_.sources.size()) return false;
+  std::sort(transfer_.given.begin(), transfer_.given.end(),
+            [](const est::NodeEstimate& a, const est::NodeEstimate& b) { return a.from < b.from; });
+  transfer_.prior = est::NetworkNode::Combine(rejoining_->mode(), transfer_.given);
+  rejoining_->Adopt(transfer_.step + 1, transfer_.prior);
+  est::NetworkNode& node = *rejoining_;
+  rejoining_ = nullptr;
+  Save(node, port);
+  return failure_.empty();
+}
+
+std::string ConsensusStep::MissingTransfer() const {
+  std::string who;
+  for (int j : transfer_.sources)
+    if (std::none_of(transfer_.given.begin(), transfer_.given.end(),
+                     [&](const est::NodeEstimate& e) { return e.from == j; }))
+      who += (who.empty() ? "" : ", ") + std::to_string(j);
+  return "state transfer: no estimate of the end of step " + std::to_string(transfer_.step) +
+         " from node(s) " + who;
 }
 
 std::string ConsensusStep::Missing() const {

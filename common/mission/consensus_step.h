@@ -4,11 +4,17 @@
 // commands, and the actor's vertex), begins the step with its own measurement, and runs the
 // rounds: publish to this step's neighbours, take theirs of the same step and round (a message
 // from a round ahead is kept for later; a stale one, one from a non-neighbour, one addressed to
-// another node or a malformed one is dropped and counted), receive; then finishes the step.
+// another node or a malformed one is dropped and counted), receive; then finishes the step and
+// keeps a copy of its estimate. State transfer (docs/PROTOCOL.md, Restarts in the network
+// modes): a node answers a rejoining node's request for the estimate as of the end of step s
+// from that copy, once it has finished step s (while it waits for a tick-done or for reports,
+// its role calls Serve); a rejoining node asks its sources, combines their replies into its
+// prior and adopts it. A request or a reply is never taken for a round's message.
 // Pure: core only; the messages go through a ConsensusPort.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +42,30 @@ class ConsensusStep {
   // waiting for messages (Missing() says which), or a message could not be written (failure()).
   bool Advance(ConsensusPort& port);
   std::string Missing() const;
+  // Between steps: takes what the port holds, answers state requests (or keeps them until this
+  // node has finished the step they ask for), keeps round messages for their step.
+  void Serve(ConsensusPort& port);
+  // A rejoining node: asks `sources` (sorted) for their estimates as of the end of step `step`,
+  // then adopts their combination (NetworkNode::Combine) as `node`'s posterior of that step.
+  void BeginTransfer(estimation::NetworkNode* node, int step, std::vector<int> sources);
+  // true: adopted. false: waiting for replies (MissingTransfer()), or failure().
+  bool AdvanceTransfer(ConsensusPort& port);
+  // Asks the sources that have not answered again (a reply written before this node's new
+  // inbox was matched is lost).
+  void ResendRequests() { requested_ = false; }
+  std::string MissingTransfer() const;
+  // The last state transfer (observers, tests).
+  struct Transfer {
+    int step = -1;
+    std::vector<int> sources;
+    std::vector<estimation::NodeEstimate> given;  // the replies, by source
+    estimation::NodeEstimate prior;
+  };
+  const Transfer& transfer() const { return transfer_; }
+  // This node's estimate at the end of its last finished step, and how many steps it had
+  // finished then (0: none yet).
+  const std::optional<estimation::NodeEstimate>& saved() const { return saved_; }
+  int saved_steps() const { return saved_steps_; }
   const std::string& failure() const { return failure_; }
   long dropped() const { return dropped_; }
   // Messages sent and taken so far (the in-process engine's measure of progress).
@@ -58,7 +88,24 @@ class ConsensusStep {
   std::string failure_;
   estimation::LocalMeasurement measurement_;
   estimation::NetworkTopology topology_;
+  // State transfer.
+  void Other(ConsensusEnvelope&& w, ConsensusPort& port);
+  void Keep(ConsensusEnvelope&& w);
+  bool Answer(const ConsensusEnvelope& request, ConsensusPort& port);
+  void AnswerHeld(ConsensusPort& port);
+  void Save(const estimation::NetworkNode& node, ConsensusPort& port);
+  std::optional<estimation::NodeEstimate> saved_;
+  int saved_steps_ = 0;
+  std::vector<ConsensusEnvelope> held_;  // requests for a step not finished yet
+  estimation::NetworkNode* rejoining_ = nullptr;
+  bool requested_ = false;
+  Transfer transfer_;
 };
+
+// Whose estimates a rejoining node `self` takes: its neighbours in `topology` (the last step's),
+// or, when it has none, the actor's node `actor_node`.
+std::vector<int> TransferSources(const estimation::NetworkTopology& topology, int self,
+                                 int actor_node);
 
 // The step's measurement and topology for node `self`, from its view (the sensors' vertices)
 // and the actor's vertex.

@@ -275,6 +275,9 @@ class TickWatcher {
       bytes_ = bytes;
       const estimation::NetworkTopology& topology = actor.consensus().topology();
       for (int i = 0; i < topology.graph.size(); ++i) ep.isolated += topology.graph.Degree(i) == 0;
+      for (const auto& s : mission_.sensors())
+        if (s->resumed_at() == k && s->consensus().transfer().step == k - 1)
+          view.transfers.emplace_back(s->id(), s->consensus().transfer().prior);
       view.sensor_filters = &filters;
       view.topology = &topology;
       view.measurements = &measurements;

@@ -51,11 +51,17 @@ struct ClockTick {
   bool stop = false;
 };
 
-// A consensus message between network nodes; `message` is empty when the sample could not be
-// read as one of this mission's (wrong sizes, non-finite numbers): it is dropped and counted.
+// A consensus message between network nodes: a round's message, or the state transfer to a
+// rejoining node (docs/PROTOCOL.md, Restarts in the network modes): a request for the estimate
+// as of the end of step `step`, and its reply. `message` (a round) or `estimate` (a reply) is
+// empty when the sample could not be read as one of this mission's (wrong sizes, non-finite
+// numbers): it is dropped and counted.
+enum class ConsensusKind { kRound, kStateRequest, kStateReply };
 struct ConsensusEnvelope {
   int from = 0, to = 0, step = 0, round = 0;
   std::optional<estimation::NetworkMessage> message;
+  ConsensusKind kind = ConsensusKind::kRound;
+  std::optional<estimation::NodeEstimate> estimate;
 };
 
 // A sample with the writer it came from (the actor tells sensors' report writers apart).

@@ -25,7 +25,7 @@ double FromBits(std::uint64_t u) {
 
 json ToJson(const SensorCheckpoint& c) {
   const SensorNodeState& n = c.node;
-  return json{{"sensor", c.sensor_id},
+  json out{{"sensor", c.sensor_id},
               {"tick", c.tick},
               {"incarnation", c.incarnation},
               {"vertex", n.vertex},
@@ -42,6 +42,12 @@ json ToJson(const SensorCheckpoint& c) {
               {"measurements", c.measurements},
               {"presence_reports", c.presence_reports},
               {"dropped_samples", c.dropped_samples}};
+  if (c.networked)
+    out["network"] = {{"view", c.view},
+                      {"transfer_from", c.transfer_from},
+                      {"messages_sent", c.messages_sent},
+                      {"bytes_sent", c.bytes_sent}};
+  return out;
 }
 
 SensorCheckpoint SensorCheckpointFromJson(const json& j, int sensor_id, int final_tick) {
@@ -68,6 +74,14 @@ SensorCheckpoint SensorCheckpointFromJson(const json& j, int sensor_id, int fina
     c.presence_reports = j.at("presence_reports").get<int>();
     c.dropped_samples = j.at("dropped_samples");
     if (!c.dropped_samples.is_object()) throw std::runtime_error("dropped_samples is not an object");
+    if (j.contains("network")) {
+      const json& net = j.at("network");
+      c.networked = true;
+      c.view = net.at("view").get<std::vector<int>>();
+      c.transfer_from = net.at("transfer_from").get<std::vector<int>>();
+      c.messages_sent = net.at("messages_sent").get<long>();
+      c.bytes_sent = net.at("bytes_sent").get<long>();
+    }
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("not a sensor checkpoint: ") + e.what());
   }
@@ -78,7 +92,7 @@ SensorCheckpoint SensorCheckpointFromJson(const json& j, int sensor_id, int fina
     throw std::runtime_error("the checkpoint's tick " + std::to_string(c.tick) +
                              " is outside the mission's [0, " + std::to_string(final_tick) + "]");
   if (c.incarnation < 0 || c.node.reports < 0 || c.reports < 0 || c.measurements < 0 ||
-      c.presence_reports < 0)
+      c.presence_reports < 0 || c.messages_sent < 0 || c.bytes_sent < 0)
     throw std::runtime_error("the checkpoint has a negative count");
   return c;
 }

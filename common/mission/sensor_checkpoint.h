@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,13 @@ struct SensorCheckpoint {
   bool commanded = false, dropped = false, was_dropped = false;  // as of tick-1's tick-done
   int reports = 0, measurements = 0, presence_reports = 0;       // counted so far
   nlohmann::json dropped_samples = nlohmann::json::object();     // {"reason": count} so far
+  // A network mode (icf | kcf): not the filter, whose prior comes from state transfer, but where
+  // every node is (NetworkView, as of tick-1's tick-done), whose estimates the filter's prior is
+  // to be made of (TransferSources over step tick-1's topology) and the filter's counts.
+  bool networked = false;
+  std::vector<int> view;
+  std::vector<int> transfer_from;
+  long messages_sent = 0, bytes_sent = 0;
 };
 
 nlohmann::json ToJson(const SensorCheckpoint& c);

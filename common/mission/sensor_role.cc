@@ -22,9 +22,9 @@ SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& port
         id_, m.ipast.network, estimation::LinearModel::FromDynamics(m.dynamics), m.ipast.lambda_0);
   node_.set_incarnation(options.incarnation);
   if (resume) {
-    // Checked by the loader (lockstep, centralized); the network filter is not in a checkpoint.
-    if (options.realtime || filter_)
-      throw std::logic_error("a sensor resumes only in a lockstep centralized mission");
+    // Checked by the loader (lockstep; centralized, icf or kcf).
+    if (options.realtime || m.ipast.network.mode == estimation::EstimationMode::kLocal)
+      throw std::logic_error("a sensor resumes only in a lockstep centralized, icf or kcf mission");
     node_.Restore(resume->node);
     k_ = resume->tick;
     commanded_ = resume->commanded;
@@ -36,6 +36,22 @@ SensorRole::SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& port
     in_.Carry(resume->dropped_samples);
     resumed_at_ = resume->tick;
     phase_ = Phase::kTruth;
+    if (filter_) {
+      // Not the filter: its prior comes from the sources' estimates of the end of step tick-1.
+      const auto in_range = [&](int j) { return j >= 0 && j <= m.n_s && j != id_; };
+      if (!resume->networked || resume->view.size() != m.s0.size() || resume->tick < 1 ||
+          resume->transfer_from.empty() ||
+          !std::all_of(resume->transfer_from.begin(), resume->transfer_from.end(), in_range) ||
+          !std::is_sorted(resume->transfer_from.begin(), resume->transfer_from.end()))
+        throw std::runtime_error("the checkpoint of sensor " + std::to_string(id_) +
+                                 " has no network state of this mission's (view of " +
+                                 std::to_string(m.s0.size()) + " sensors, sources in [0, " +
+                                 std::to_string(m.n_s) + "])");
+      view_.sensor_vertex = resume->view;
+      filter_->RestoreCounts(resume->messages_sent, resume->bytes_sent);
+      step_.BeginTransfer(filter_.get(), resume->tick - 1, resume->transfer_from);
+      phase_ = Phase::kTransfer;
+    }
   }
 }
 
@@ -52,6 +68,13 @@ void SensorRole::SaveCheckpoint(SensorCheckpointPort& port) const {
   c.measurements = measurements_;
   c.presence_reports = presence_reports_;
   c.dropped_samples = in_.ToJson();
+  if (filter_) {
+    c.networked = true;
+    c.view = view_.sensor_vertex;
+    c.transfer_from = TransferSources(step_.topology(), id_, m_.n_s);
+    c.messages_sent = filter_->messages_sent();
+    c.bytes_sent = filter_->bytes_sent();
+  }
   port.Save(c);
 }
 
@@ -87,6 +110,17 @@ void SensorRole::WaitEnded(WaitEnd why, Peer who) {
     case Phase::kConsensus:
       Fail(step_.Missing());
       break;
+    case Phase::kTransfer:
+      // A reply written before this process's inbox was matched is lost: ask again.
+      if (why == WaitEnd::kExpired && ++transfer_asks_ * kTransferAskEvery_s < options_.wait_s) {
+        step_.ResendRequests();
+      } else {
+        Fail(why == WaitEnd::kExpired ? step_.MissingTransfer() + " within " +
+                                            std::to_string(options_.wait_s) + " s"
+                                      : WaitEndedReason(why, step_.MissingTransfer(), "the actor",
+                                                        options_.wait_s));
+      }
+      break;
     case Phase::kRealtime:
       if (gone) {
         Fail(who == Peer::kActor ? "the actor is gone (its liveliness lapsed)"
@@ -102,6 +136,11 @@ void SensorRole::WaitEnded(WaitEnd why, Peer who) {
 
 // Tick k-1's tick-done (k = final_tick + 1 only takes the last one: it says done).
 std::optional<Progress> SensorRole::TakeTickDone() {
+  if (filter_) {
+    // A rejoining node may be asking for this node's estimate (it holds back tick k's reports).
+    step_.Serve(*ports_.Consensus());
+    if (!step_.failure().empty()) return Fail(step_.failure());
+  }
   std::optional<TickDone> d;
   while ((d = ports_.TakeTickDone()) && !in_.Admit(in_.TickDone(*d, k_ - 1))) {
   }
@@ -166,6 +205,22 @@ std::optional<Progress> SensorRole::TakeTruth() {
   return std::nullopt;
 }
 
+// A restarted sensor's state transfer, before it reports the checkpoint's tick.
+std::optional<Progress> SensorRole::Transfer() {
+  if (!step_.AdvanceTransfer(*ports_.Consensus())) {
+    if (!step_.failure().empty()) return Fail(step_.failure());
+    return Progress::Waiting({Input::kConsensus, -1 - transfer_asks_, kTransferAskEvery_s,
+                              Peer::kActor, options_.actor_grace_s});
+  }
+  const ConsensusStep::Transfer& t = step_.transfer();
+  std::string from;
+  for (int j : t.sources) from += (from.empty() ? "" : ", ") + std::to_string(j);
+  ports_.Info("state transfer at tick " + std::to_string(k_) + ": the prior from node(s) " + from +
+              " (their estimates of the end of step " + std::to_string(t.step) + ")");
+  phase_ = Phase::kTruth;
+  return std::nullopt;
+}
+
 std::optional<Progress> SensorRole::Step() {
   switch (phase_) {
     case Phase::kDone:
@@ -189,6 +244,8 @@ std::optional<Progress> SensorRole::Step() {
       return std::nullopt;
     case Phase::kFault:
       return Faults();
+    case Phase::kTransfer:
+      return Transfer();
     case Phase::kTruth:
       return TakeTruth();
   }

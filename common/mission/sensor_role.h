@@ -28,11 +28,17 @@ struct RoleOptions {
   int incarnation = 0;         // a sensor: 0, or K for its K-th restart (faults.sensor_restarts)
 };
 
+// A rejoining sensor asks again for the estimates it has not been given after this long.
+inline constexpr double kTransferAskEvery_s = 0.5;
+
 class SensorRole {
  public:
   // `node`: the sensor as tick 0 finds it (MissionSetup::Sensors()[id]). `resume`: a restarted
-  // sensor (lockstep, centralized) continues from its predecessor's checkpoint: at that tick's
-  // truth sample, the tick's faults already struck.
+  // sensor (lockstep) continues from its predecessor's checkpoint: at that tick's truth sample,
+  // the tick's faults already struck; in a network mode (icf | kcf) it first takes its filter's
+  // prior from its sources by state transfer (ConsensusStep::BeginTransfer). Throws
+  // std::logic_error for a resume in realtime or local mode, std::runtime_error for a
+  // checkpoint that does not fit the mission.
   SensorRole(const MissionSetup& m, SensorNode node, SensorPorts& ports, const RoleOptions& options,
              const SensorCheckpoint* resume = nullptr);
   // Runs as far as the ports allow.
@@ -55,13 +61,14 @@ class SensorRole {
   long progress() const { return progress_ + step_.moves(); }
 
  private:
-  enum class Phase { kTickDone, kConsensus, kApply, kFault, kTruth, kRealtime, kDone };
+  enum class Phase { kTickDone, kConsensus, kApply, kFault, kTransfer, kTruth, kRealtime, kDone };
   Progress Fail(const std::string& why);
   std::optional<Progress> Step();
   std::optional<Progress> TakeTickDone();
   std::optional<Progress> Faults();
   std::optional<Progress> TakeTruth();
   Progress Realtime();
+  std::optional<Progress> Transfer();
   void Report(int tick, double c);
   void SaveCheckpoint(SensorCheckpointPort& port) const;
 
@@ -87,6 +94,7 @@ class SensorRole {
   int reports_ = 0, measurements_ = 0, skipped_ = 0;
   bool killed_ = false;
   int resumed_at_ = -1;
+  int transfer_asks_ = 0;  // state requests sent again (kTransfer)
   long progress_ = 0;
   std::string failure_;
 };

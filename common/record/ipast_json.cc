@@ -62,6 +62,11 @@ json Restarts(const std::vector<SensorRestart>& v) {
   for (const SensorRestart& s : v) out.push_back({s.sensor_id, s.tick, s.incarnation});
   return out;
 }
+json Transfers(const std::vector<StateTransfer>& v) {
+  json out = json::array();
+  for (const StateTransfer& s : v) out.push_back({s.sensor_id, s.tick, s.from});
+  return out;
+}
 }  // namespace
 
 json ActorOutcomeToJson(const IpastMissionResult& r) {
@@ -92,7 +97,8 @@ json ActorOutcomeToJson(const IpastMissionResult& r) {
           {"dropped_reports", r.dropped_reports}, {"membership", Membership(r.membership)},
           {"initial_sensors", r.initial_sensors},
           {"initial_bases", r.initial_bases}, {"actor_restarts", Restarts(r.actor_restarts)},
-          {"sensor_restarts", Restarts(r.sensor_restarts)}};
+          {"sensor_restarts", Restarts(r.sensor_restarts)},
+          {"state_transfers", Transfers(r.state_transfers)}};
 }
 
 void ActorOutcomeFromJson(const json& j, IpastMissionResult* r) {
@@ -164,6 +170,10 @@ void ActorOutcomeFromJson(const json& j, IpastMissionResult* r) {
   r->sensor_restarts.clear();
   for (const json& s : j.value("sensor_restarts", json::array()))
     r->sensor_restarts.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>()});
+  r->state_transfers.clear();
+  for (const json& s : j.value("state_transfers", json::array()))
+    r->state_transfers.push_back(
+        {s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<std::vector<int>>()});
 }
 
 json RefereeToJson(const IpastMissionResult& r) {

@@ -222,6 +222,12 @@ std::vector<nlohmann::json> IpastEvents(const IpastMissionResult& r, const Ipast
                                            {"t", s.tick * o.dt_kf},
                                            {"sensor", s.sensor_id},
                                            {"incarnation", s.incarnation}});
+  for (const StateTransfer& s : r.state_transfers)
+    ev.emplace_back(s.tick, nlohmann::json{{"event", "state_transfer"},
+                                           {"tick", s.tick},
+                                           {"t", s.tick * o.dt_kf},
+                                           {"sensor", s.sensor_id},
+                                           {"from", s.from}});
   for (const MembershipEvent& m : r.membership)
     ev.emplace_back(m.tick, nlohmann::json{{"event", "membership"},
                                            {"tick", m.tick},
@@ -298,6 +304,7 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
       {"nonpositive_field_ticks", r.nonpositive_ticks.size()},
       {"variance_mode", sc.ipast.variance == estimation::VarianceMode::kExact ? "exact" : "paper"},
   };
+  if (!r.state_transfers.empty()) j["state_transfers"] = r.state_transfers.size();
   AddGeometry(j, problem);
   return j;
 }

@@ -5,6 +5,7 @@
 #                                          field_death | actor_death |
 #                                          actor_restart | actor_kill_anywhere | faults_demo |
 #                                          sensor_restart | sensor_kill_anywhere |
+#                                          consensus_restart |
 #                                          launcher_kill | full_disk
 # Every case checks that the mission completes (or ends with a clear reason), that the record
 # lists the fault and every membership change, that no process of ours outlives its bound, and
@@ -210,6 +211,41 @@ ok = (len(published) == 2 and actor["reports_taken"] == reports and
       actor["measurements_applied"] == clean["measurements_applied"] and dup > 0)
 sys.exit(0 if ok else 1)
 PY
+    ;;
+  consensus_restart)
+    # Restarts in the network modes (docs/PROTOCOL.md, Restarts in the network modes): an ICF
+    # mission on the ring of 3 sensors and the actor; sensor 1 SIGKILLs itself at ticks 120 and
+    # 300, sensor 0 at tick 200, each at the start of the tick, between two filter steps. The
+    # launcher restarts each with --resume; the new process takes its schedule from its
+    # checkpoint and its filter's prior from its neighbours' estimates of the end of the last
+    # step (state transfer), then reports. The record equals the in-process engine's with the
+    # same faults and lists every restart and state transfer; it is not the clean run's.
+    scenario 3 'faults:' '  sensor_restarts: 2' '  inject:' \
+      '    - {sensor: 1, tick: 120, kind: kill}' '    - {sensor: 0, tick: 200, kind: kill}' \
+      '    - {sensor: 1, tick: 300, kind: kill}'
+    sed -i -e "s/^estimation: {lambda_0: 1000.0}/estimation: {lambda_0: 1000.0, mode: icf, graph: ring, rounds: 3}/" "$tmp/s.yaml"
+    grep -q "mode: icf" "$tmp/s.yaml" || fail "the scenario has no estimation.mode icf"
+    start=$(date +%s)
+    "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1; rc=$?
+    [ "$rc" -eq 0 ] || { cat "$tmp/d.log"; tail -n 20 "$tmp"/d/logs/*.log; fail "distributed mission exit $rc"; }
+    [ $(( $(date +%s) - start )) -le 90 ] || fail "the mission took longer than its bound"
+    "$ipas" run "$tmp/s.yaml" --engine inproc --out "$tmp/i" --no-plot --quiet > /dev/null || fail "in-process mission"
+    cmp="/usr/bin/python3 $src/tests/cli/record_compare.py"
+    $cmp "$tmp/d" "$tmp/i" --ignore engine --ignore dropped_samples || fail "record differs from in-process with the same faults"
+    cmp -s "$tmp/d/timeline.csv" "$tmp/i/timeline.csv" || fail "timelines differ"
+    # On the ring 0 - 1 - 2 - actor (3) - 0: sensor 1's neighbours are 0 and 2, sensor 0's 1 and 3.
+    for e in '"from":[0,2],"sensor":1,"t":6.0,"tick":120' '"from":[1,3],"sensor":0,"t":10.0,"tick":200' \
+             '"from":[0,2],"sensor":1,"t":15.0,"tick":300'; do
+      grep -q "\"event\":\"state_transfer\",$e}" "$tmp/d/events.jsonl" || { grep state_transfer "$tmp/d/events.jsonl"; fail "the state transfer $e is not in the record"; }
+    done
+    [ "$(grep -c '"event":"sensor_restart"' "$tmp/d/events.jsonl")" -eq 3 ] || fail "not 3 restarts in the record"
+    grep -q '"state_transfers": 3' "$tmp/d/summary.json" || fail "the summary does not count the state transfers"
+    grep -q "state transfer at tick 200: the prior from node(s) 1, 3" "$tmp"/d/logs/sensor_0*.log || fail "sensor 0 did not log its state transfer"
+    ! grep -q '"event":"membership"' "$tmp/d/events.jsonl" || fail "a restarted sensor was dropped"
+    sed -e "s/^  n_s: 2/  n_s: 3/" -e "s/^estimation: {lambda_0: 1000.0}/estimation: {lambda_0: 1000.0, mode: icf, graph: ring, rounds: 3}/" "$base" > "$tmp/clean.yaml"
+    "$ipas" run "$tmp/clean.yaml" --engine inproc --out "$tmp/clean" --no-plot --quiet > /dev/null || fail "clean in-process mission"
+    ! cmp -s "$tmp/d/timeline.csv" "$tmp/clean/timeline.csv" || fail "the restarted mission's timeline is the clean one's: was the state transfer exact?"
+    no_leftovers
     ;;
   sensor_restart|sensor_kill_anywhere)
     # sensor_restart: sensor 1 SIGKILLs itself at ticks 120 and 300, sensor 0 at tick 200, each

@@ -352,8 +352,42 @@ TEST(Scenario, FaultsAreReadValidatedAndRoundTrip) {
        "faults.inject[0].seconds: is only allowed with kind: stop"},
       {"kind: ipast\nfaults: {inject: {sensor: 0}}", "faults.inject: must be a list of mappings"},
       {"kind: ipast\nfaults: {inject: [3]}", "faults.inject[0]: must be a mapping"},
-      {"kind: ipast\nestimation: {mode: icf}\nfaults: {report_timeout: 1}",
-       "faults: needs estimation.mode: centralized (a consensus round cannot lose a node)"},
+      {"kind: ipast\nestimation: {mode: local}\nfaults: {report_timeout: 1}",
+       "faults: needs estimation.mode: centralized, icf or kcf (a local node has no neighbours "
+       "to take a restarted sensor's state from)"},
+  };
+  for (const BadFault& b : cases) EXPECT_EQ(Refusal(b.yaml), b.message) << b.yaml;
+}
+
+TEST(Scenario, NetworkModesTakeOnlySensorKillsThatARestartUndoes) {
+  // GIVEN icf and kcf missions with sensor kills within the restart budget, one per tick
+  const std::string icf = "kind: ipast\nsensors: {n_s: 3}\nestimation: {mode: icf}\n";
+  const std::string kcf = "kind: ipast\nsensors: {n_s: 3}\nestimation: {mode: kcf}\n";
+  // THEN they load
+  EXPECT_EQ(Refusal(icf + "faults: {sensor_restarts: 2, inject: [{sensor: 0, tick: 5}, "
+                          "{sensor: 1, tick: 6}, {sensor: 0, tick: 9}]}"),
+            "(accepted)");
+  EXPECT_EQ(Refusal(kcf + "faults: {report_timeout: 1}"), "(accepted)");
+  // AND everything that could lose a consensus node for good is refused at its YAML path
+  struct BadFault {
+    std::string yaml, message;
+  };
+  const std::string why = " (a consensus round cannot lose a node)";
+  const BadFault cases[] = {
+      {icf + "faults: {sensor_restarts: 1, inject: [{sensor: 0, tick: 5, kind: stop, seconds: 1}]}",
+       "faults.inject[0].kind: a stop is not supported in estimation.mode icf" + why +
+           ": only sensor kills, which a restart undoes"},
+      {kcf + "faults: {actor_restarts: 1, inject: [{process: actor, tick: 5}]}",
+       "faults.inject[0].process: an actor fault is not supported in estimation.mode kcf" + why},
+      {icf + "faults: {inject: [{sensor: 2, tick: 5}]}",
+       "faults.inject[0].sensor: kill 1 of sensor 2 has no restart left in estimation.mode icf" +
+           why + ": faults.sensor_restarts must be at least the number of kills of each sensor"},
+      {kcf + "faults: {sensor_restarts: 1, inject: [{sensor: 1, tick: 5}, {sensor: 1, tick: 8}]}",
+       "faults.inject[1].sensor: kill 2 of sensor 1 has no restart left in estimation.mode kcf" +
+           why + ": faults.sensor_restarts must be at least the number of kills of each sensor"},
+      {icf + "faults: {sensor_restarts: 1, inject: [{sensor: 0, tick: 5}, {sensor: 2, tick: 5}]}",
+       "faults.inject[1].tick: another sensor is killed at tick 5 (inject[0]) in estimation.mode "
+       "icf" + why + ": one restart per tick"},
   };
   for (const BadFault& b : cases) EXPECT_EQ(Refusal(b.yaml), b.message) << b.yaml;
 }
