@@ -236,7 +236,7 @@ PY
     # On the ring 0 - 1 - 2 - actor (3) - 0: sensor 1's neighbours are 0 and 2, sensor 0's 1 and 3.
     for e in '"from":[0,2],"sensor":1,"t":6.0,"tick":120' '"from":[1,3],"sensor":0,"t":10.0,"tick":200' \
              '"from":[0,2],"sensor":1,"t":15.0,"tick":300'; do
-      grep -q "\"event\":\"state_transfer\",$e}" "$tmp/d/events.jsonl" || { grep state_transfer "$tmp/d/events.jsonl"; fail "the state transfer $e is not in the record"; }
+      grep -qF "\"event\":\"state_transfer\",$e}" "$tmp/d/events.jsonl" || { grep state_transfer "$tmp/d/events.jsonl"; fail "the state transfer $e is not in the record"; }
     done
     [ "$(grep -c '"event":"sensor_restart"' "$tmp/d/events.jsonl")" -eq 3 ] || fail "not 3 restarts in the record"
     grep -q '"state_transfers": 3' "$tmp/d/summary.json" || fail "the summary does not count the state transfers"
