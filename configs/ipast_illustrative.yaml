@@ -38,7 +38,8 @@ ipast:
   alpha_w: 0.0
   update: tmatrix        # tmatrix (5.5)-(5.8) | full (textbook, full measurement row)
   variance: paper
-# faults (optional; tests and demos; docs/RELIABILITY.md). Only with estimation.mode centralized.
+# faults (optional; tests and demos; docs/RELIABILITY.md). With estimation.mode icf or kcf only
+# sensor kills within sensor_restarts, one per tick (docs/PROTOCOL.md, Restarts in the network modes).
 #   faults:
 #     report_timeout: 2.0    # s: a live sensor without its report of a tick is lost at that tick
 #     actor_restarts: 0      # 0..100: the launcher restarts a dead actor from its checkpoint

@@ -157,7 +157,8 @@ set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEO
 # a sensor hang (SIGSTOP) that is lost and rejoins, the field simulator or the actor killed
 # (everyone ends with that reason), the actor killed and restarted from its checkpoint (at chosen
 # ticks, or from outside), sensors killed and restarted from their checkpoints (at chosen ticks, or
-# from outside), sensors killed and restarted in an ICF mission (state transfer), the launcher SIGKILLed (its children end with it), the record on a full
+# from outside), sensors killed and restarted in an ICF mission (state transfer), the launcher
+# SIGKILLed (its children end with it), the record on a full
 # disk (exit 5, the file and the reason named, the record marked incomplete). Each also checks
 # that /dev/shm keeps nothing of the mission (tests/cli/shm_check.py).
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131

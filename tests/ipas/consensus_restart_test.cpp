@@ -30,7 +30,7 @@ constexpr double kCombineTol = 1e-12;
 constexpr double kPriorTol = 1e-9;
 // The killed mission's mean RMSE of the actor's estimate over the mission may exceed the clean
 // one's by at most this factor: state transfer is not exact, but it must not throw the network
-// off (measured: docs/RESULTS.md, Restarts in the network modes).
+// off (measured: docs/ALGORITHMS.md, Restarts by state transfer).
 constexpr double kRmseFactor = 1.25;
 constexpr double kRadius = 0.3;  // the disk graph's, workspace units
 
