@@ -94,7 +94,7 @@ TEST(ReportLedger, DuplicateIsANamedCountedReason) {
   const std::vector<Reject>& all = AllRejects();
   EXPECT_NE(std::find(all.begin(), all.end(), Reject::kDuplicate), all.end());
   EXPECT_EQ(std::find(all.begin(), all.end(), Reject::kOk), all.end());
-  EXPECT_EQ(all.size(), static_cast<std::size_t>(Reject::kDuplicate));
+  EXPECT_EQ(all.size(), static_cast<std::size_t>(Reject::kOldIncarnation));
   std::set<std::string> names;
   for (Reject r : all) names.insert(RejectName(r));
   EXPECT_EQ(names.size(), all.size());  // every reason its own name

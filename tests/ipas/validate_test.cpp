@@ -206,7 +206,7 @@ TEST(Validate, CounterCountsByReasonAndAdmitsOnlyOk) {
   EXPECT_EQ(n.total(), 3u);
   EXPECT_EQ(n.Summary(), "unknown_sensor=1 non_finite=2");
   for (Reject r : AllRejects()) EXPECT_STRNE(RejectName(r), "unknown");
-  EXPECT_EQ(AllRejects().size(), 17u);
+  EXPECT_EQ(AllRejects().size(), 18u);
 }
 
 TEST(Validate, DegenerateLimitsRefuseEverythingWithoutCrashing) {
