@@ -67,6 +67,10 @@ ipas_add_test(ipas/actor_restart_test.cpp)
 ipas_add_test(ipas/actor_journal_sync_test.cpp)
 ipas_add_test(util/file_write_test.cpp)
 
+# The consensus wire's conversions (runtime/wire.h), without DDS.
+ipas_add_test(runtime/consensus_wire_test.cpp)
+target_link_libraries(consensus_wire_test PRIVATE ipas::transport)
+target_include_directories(consensus_wire_test PRIVATE ${PROJECT_SOURCE_DIR})
 # DDS transport. Each executable has its own domain id (110-112) so parallel tests never cross.
 ipas_add_test(transport/bounded_queue_test.cpp)
 target_link_libraries(bounded_queue_test PRIVATE ipas::transport)
