@@ -60,11 +60,8 @@ ipas_add_test(ipas/static_nodes_test.cpp)
 ipas_add_test(ipas/validate_test.cpp)
 ipas_add_test(ipas/report_ledger_test.cpp)
 ipas_add_test(ipas/sensor_restart_test.cpp)
-<<<<<<< HEAD
 ipas_add_test(ipas/sensor_assignment_test.cpp)
-=======
 ipas_add_test(ipas/consensus_restart_test.cpp)
->>>>>>> consensus-restart
 ipas_add_test(ipas/actor_checkpoint_test.cpp)
 ipas_add_test(ipas/actor_journal_file_test.cpp)
 ipas_add_test(ipas/actor_replay_test.cpp)

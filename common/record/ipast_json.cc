@@ -91,26 +91,16 @@ json ActorOutcomeToJson(const IpastMissionResult& r) {
   for (const IpastTimelinePoint& t : r.timeline)
     timeline.push_back({t.tick, Num(t.var_current), Num(t.eps1_current), Num(t.var_watch),
                         Num(t.eps1_watch)});
-<<<<<<< HEAD
   json out = {{"outcome", r.outcome}, {"plans", plans}, {"reconfigs", reconfigs},
               {"timeline", timeline}, {"final_tick", r.final_tick}, {"arrival_tick", r.arrival_tick},
               {"measurements_applied", r.measurements_applied},
               {"dropped_reports", r.dropped_reports}, {"membership", Membership(r.membership)},
               {"initial_sensors", r.initial_sensors},
               {"initial_bases", r.initial_bases}, {"actor_restarts", Restarts(r.actor_restarts)}};
-  // Only when there were any: records of missions without sensor restarts keep their form.
+  // Only when there were any: records of missions without restarts keep their form.
   if (!r.sensor_restarts.empty()) out["sensor_restarts"] = Restarts(r.sensor_restarts);
+  if (!r.state_transfers.empty()) out["state_transfers"] = Transfers(r.state_transfers);
   return out;
-=======
-  return {{"outcome", r.outcome}, {"plans", plans}, {"reconfigs", reconfigs},
-          {"timeline", timeline}, {"final_tick", r.final_tick}, {"arrival_tick", r.arrival_tick},
-          {"measurements_applied", r.measurements_applied},
-          {"dropped_reports", r.dropped_reports}, {"membership", Membership(r.membership)},
-          {"initial_sensors", r.initial_sensors},
-          {"initial_bases", r.initial_bases}, {"actor_restarts", Restarts(r.actor_restarts)},
-          {"sensor_restarts", Restarts(r.sensor_restarts)},
-          {"state_transfers", Transfers(r.state_transfers)}};
->>>>>>> consensus-restart
 }
 
 void ActorOutcomeFromJson(const json& j, IpastMissionResult* r) {

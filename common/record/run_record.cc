@@ -304,7 +304,6 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
       {"nonpositive_field_ticks", r.nonpositive_ticks.size()},
       {"variance_mode", sc.ipast.variance == estimation::VarianceMode::kExact ? "exact" : "paper"},
   };
-<<<<<<< HEAD
   // Only when there were any: summaries of missions without sensor restarts keep their form.
   if (!r.sensor_restarts.empty()) j["sensor_restarts"] = r.sensor_restarts.size();
   // What the sensors travelled (sensors.assignment decides who goes where).
@@ -312,9 +311,7 @@ nlohmann::json IpastSummary(const config::Scenario& sc, const StaticProblem& pro
   j["sensor_assignment"] = planning::AssignmentName(sc.ipast.assignment);
   j["sensor_distance"] = distance;
   j["sensor_distance_total"] = std::accumulate(distance.begin(), distance.end(), 0.0);
-=======
   if (!r.state_transfers.empty()) j["state_transfers"] = r.state_transfers.size();
->>>>>>> consensus-restart
   AddGeometry(j, problem);
   return j;
 }
