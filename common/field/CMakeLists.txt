@@ -3,6 +3,7 @@ add_library(ipas_field STATIC
   grid.cc
   basis.cc
   moving_peaks.cc
+  released_study_record.cc
   dynamics.cc
   basis_check.cc
   dynamics_check.cc

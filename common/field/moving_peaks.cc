@@ -1,4 +1,4 @@
-// The chapter 3 moving-peaks threat field (3.1) and the released study code's random fields.
+// The chapter 3 moving-peaks threat field (3.1) and the released study script's peaks.
 #include "field/moving_peaks.h"
 
 #include <algorithm>
@@ -7,29 +7,39 @@
 
 #include "util/rng.h"
 
+
 namespace ipas::field {
 
 namespace {
 
 constexpr double kInvSqrt2Pi = 0.39894228040143267794;  // 1 / sqrt(2 pi)
 
-// Spreads below this fraction of the workspace width are raised to it, so |Sigma_n(t)| > 0.
-constexpr double kMinSpreadFraction = 1e-3;
+// A peak narrower than this fraction of the spacing is evaluated point by point (see
+// GaussianAxis).
+constexpr double kDirectBelowSpacing = 0.1;
 
+// A peak at one time: w_n(t) times the kernel's constant, centre, and 2 sigma^2 per axis.
 struct PeakAt {
-  double w, mx, my, two_s2;
+  double scaled_w, mx, my, two_s2x, two_s2y;
 };
 
 // f[k] = exp(-(x0 + k delta - m)^2 / two_s2), k = 0..n-1, with few exponentials: from the point
 // nearest m outwards, f[k+1] = f[k] r_k with r_{k+1} = r_k exp(-delta^2 / s^2), restarted from
 // a direct exponential every kRestart points so the relative error stays a few ulp. Moving away
 // from the centre every factor is <= 1, so nothing overflows; underflow to 0 is correct.
+// A peak much narrower than the spacing (or of zero spread, where the ratios would be
+// -inf - -inf) is evaluated point by point, which keeps IEEE's exp(-d^2 / 0) as it is.
 void GaussianAxis(double x0, double delta, int n, double m, double two_s2, double* f) {
   constexpr int kRestart = 8;
   auto a = [&](double k) {
     const double d = x0 + k * delta - m;
     return -(d * d) / two_s2;
   };
+  const double narrow = kDirectBelowSpacing * delta;
+  if (!(two_s2 > 2.0 * narrow * narrow)) {
+    for (int k = 0; k < n; ++k) f[k] = std::exp(a(k));
+    return;
+  }
   const double q = std::exp(-2.0 * delta * delta / two_s2);
   const int k0 = std::clamp(static_cast<int>(std::lround((m - x0) / delta)), 0, n - 1);
   double e = 0.0, r = 0.0;
@@ -55,10 +65,15 @@ void GaussianAxis(double x0, double delta, int n, double m, double two_s2, doubl
   }
 }
 
-PeakAt Evaluate(const Peak& p, double t) {
+PeakAt Evaluate(const Peak& p, double t, PeakKernel kernel) {
   const Eigen::Vector2d mu = p.mu0 + p.mu1 * t;           // mu_n(t) = mu_n0 + mu_n1 t
   const Eigen::Vector2d sigma = p.sigma0 + p.sigma1 * t;  // Sigma_n(t) = Sigma_n0 + Sigma_n1 t
-  return {p.w0 + p.w1 * t, mu.x(), mu.y(), 2.0 * sigma.squaredNorm()};
+  const double w = p.w0 + p.w1 * t;
+  if (kernel == PeakKernel::kPerAxis) {
+    return {w, mu.x(), mu.y(), 2.0 * (sigma.x() * sigma.x()), 2.0 * (sigma.y() * sigma.y())};
+  }
+  const double two_s2 = 2.0 * sigma.squaredNorm();
+  return {w * kInvSqrt2Pi, mu.x(), mu.y(), two_s2, two_s2};
 }
 
 }  // namespace
@@ -66,9 +81,9 @@ PeakAt Evaluate(const Peak& p, double t) {
 double MovingPeaksField::Value(const Eigen::Vector2d& x, double t) const {
   double c = 0.0;
   for (const Peak& p : peaks_) {
-    const PeakAt q = Evaluate(p, t);
+    const PeakAt q = Evaluate(p, t, kernel_);
     const double dx = x.x() - q.mx, dy = x.y() - q.my;
-    c += q.w * kInvSqrt2Pi * std::exp(-(dx * dx + dy * dy) / q.two_s2);  // (3.1)
+    c += q.scaled_w * std::exp(-(dx * dx) / q.two_s2x - (dy * dy) / q.two_s2y);  // (3.1)
   }
   return c;
 }
@@ -77,8 +92,8 @@ Eigen::MatrixXd MovingPeaksField::Sample(const Grid& grid, double t0, double t_s
                                          int n_layers) const {
   const int nr = grid.n_r(), n = grid.size();
   Eigen::MatrixXd out(std::max(n_layers, 0), n);
-  // The isotropic Gaussian of (3.1) factors over the axes: exp(-(dx^2 + dy^2) / 2s^2) =
-  // exp(-dx^2 / 2s^2) exp(-dy^2 / 2s^2), so a layer costs a few exponentials per peak, not N_G.
+  // Both kernels factor over the axes: exp(-dx^2 / 2s_x^2 - dy^2 / 2s_y^2) =
+  // exp(-dx^2 / 2s_x^2) exp(-dy^2 / 2s_y^2), so a layer costs a few exponentials per peak, not N_G.
   // Four peaks share one pass over the layer, so the layer is loaded and stored a quarter as
   // often (the pass is bound by memory traffic, not arithmetic).
   const int np = static_cast<int>(peaks_.size());
@@ -89,13 +104,12 @@ Eigen::MatrixXd MovingPeaksField::Sample(const Grid& grid, double t0, double t_s
   for (int j = 0; j < n_layers; ++j) {
     const double t = t0 + j * t_step;
     for (int k = 0; k < np; ++k) {
-      const PeakAt q = Evaluate(peaks_[k], t);
+      const PeakAt q = Evaluate(peaks_[k], t, kernel_);
       double* fxk = fx.data() + static_cast<std::size_t>(k) * nr;
       double* ayk = ay.data() + static_cast<std::size_t>(k) * nr;
-      GaussianAxis(grid.lo(), grid.delta(), nr, q.mx, q.two_s2, fxk);
-      GaussianAxis(grid.lo(), grid.delta(), nr, q.my, q.two_s2, ayk);
-      const double scale = q.w * kInvSqrt2Pi;
-      for (int row = 0; row < nr; ++row) ayk[row] *= scale;
+      GaussianAxis(grid.lo(), grid.delta(), nr, q.mx, q.two_s2x, fxk);
+      GaussianAxis(grid.lo(), grid.delta(), nr, q.my, q.two_s2y, ayk);
+      for (int row = 0; row < nr; ++row) ayk[row] *= q.scaled_w;
     }
     layer.setZero();
     for (int row = 0; row < nr; ++row) {
@@ -117,25 +131,40 @@ Eigen::MatrixXd MovingPeaksField::Sample(const Grid& grid, double t0, double t_s
   return out;
 }
 
-MovingPeaksField MovingPeaksField::Random(int n_peaks, double lo, double hi, std::uint64_t seed) {
-  util::Rng rng(seed);
-  const double width = hi - lo;
-  const double quarter = 0.25 * width;
-  const double min_spread = kMinSpreadFraction * width;
-  std::vector<Peak> peaks(std::max(n_peaks, 0));
-  for (Peak& p : peaks) {
-    // Centres uniform over the workspace; velocities uniform on a centred interval a quarter of
-    // the workspace wide; spreads and their rates uniform on [0, quarter), spreads floored.
-    p.mu0 = {rng.Uniform(lo, hi), rng.Uniform(lo, hi)};
-    p.mu1 = {rng.Uniform(-0.5 * quarter, 0.5 * quarter),
-             rng.Uniform(-0.5 * quarter, 0.5 * quarter)};
-    p.sigma0 = {std::max(min_spread, rng.Uniform(0.0, quarter)),
-                std::max(min_spread, rng.Uniform(0.0, quarter))};
-    p.sigma1 = {rng.Uniform(0.0, quarter), rng.Uniform(0.0, quarter)};
-    p.w0 = 1.0;
-    p.w1 = 0.0;
+MovingPeaksField MovingPeaksField::ReleasedStudy(
+    const Eigen::Matrix<double, 5, Eigen::Dynamic>& initial,
+    const Eigen::Matrix<double, 5, Eigen::Dynamic>& final, double t_final_s) {
+  const Eigen::Matrix<double, 5, Eigen::Dynamic> rate = (final - initial) / t_final_s;
+  std::vector<Peak> peaks(static_cast<std::size_t>(initial.cols()));
+  for (int k = 0; k < initial.cols(); ++k) {
+    Peak& p = peaks[static_cast<std::size_t>(k)];
+    p.w0 = initial(0, k);
+    p.w1 = rate(0, k);
+    // Axes exchanged: their (mu_x, mu_y, sigma_x, sigma_y) is our (mu_y, mu_x, sigma_y, sigma_x).
+    p.mu0 = {initial(2, k), initial(1, k)};
+    p.mu1 = {rate(2, k), rate(1, k)};
+    p.sigma0 = {initial(4, k), initial(3, k)};
+    p.sigma1 = {rate(4, k), rate(3, k)};
   }
-  return MovingPeaksField(std::move(peaks));
+  return MovingPeaksField(std::move(peaks), PeakKernel::kPerAxis);
+}
+
+MovingPeaksField MovingPeaksField::RandomReleasedStudy(int n_peaks, double lo, double hi,
+                                                       double t_final_s, std::uint64_t seed) {
+  util::Rng rng(seed);
+  const double half = 0.5 * (hi - lo), mid = 0.5 * (hi + lo), spread = 0.25 * half;
+  const int n = std::max(n_peaks, 0);
+  auto draw = [&] {
+    Eigen::Matrix<double, 5, Eigen::Dynamic> c(5, n);
+    c.row(0).setOnes();
+    for (int k = 0; k < n; ++k)
+      for (int r = 1; r <= 2; ++r) c(r, k) = mid + half * (2.0 * rng.Uniform() - 1.0);
+    for (int k = 0; k < n; ++k)
+      for (int r = 3; r <= 4; ++r) c(r, k) = spread * (2.0 * rng.Uniform() - 1.0);
+    return c;
+  };
+  const Eigen::Matrix<double, 5, Eigen::Dynamic> initial = draw();
+  return ReleasedStudy(initial, draw(), t_final_s);
 }
 
 void RescaleTo(Eigen::MatrixXd& m, double lo, double hi) {

@@ -1,7 +1,8 @@
 // Planners on the time-expanded graph G x T of Sec. 3.3: every edge advances time by
 // one step t_step, so the product graph is a DAG. Exact layer-by-layer dynamic programme with
 // and without waiting (the reference), A* with admissible heuristics, and the local no-wait
-// pruning (3.9) in strict and loose forms, an approximation whose loss is reported.
+// pruning (3.9) in the released code's loose and strict forms, an approximation whose loss is
+// reported.
 // Pure: depends on the grid and Eigen only; no estimation, no DDS.
 #pragma once
 
@@ -53,8 +54,8 @@ enum class TimedPlanner {
   kDynamicProgramme,  // exact, layer by layer over the whole DAG (reference)
   kAStar,             // exact, A* on G x T with heuristic Manhattan steps x (alpha_m + min threat)
   kAStarEuclidean,    // exact, A* with (3.3): alpha_m x Euclidean distance / delta
-  kPrunedStrict,      // A* that never waits at a vertex where (3.9) holds for some neighbour
-  kPrunedLoose,       // A* that only stops waiting where (3.9) holds for every neighbour
+  kPrunedLoose,       // A* that never waits at a vertex where (3.9) holds for some neighbour
+  kPrunedStrict,      // A* that only stops waiting where (3.9) holds for every neighbour
 };
 
 struct TimedPath {

@@ -119,9 +119,10 @@ bool Prepare(const TimeExpandedProblem& p, Workspace& ws, Setup* s);
 // The local no-wait test (3.9) for waiting at k from layer j to j+1 with waiting cost alpha_w,
 // then moving to neighbour l at j+2:
 //   (3.9) alpha_w + c(x^k, t_{j+1}) + c(x^l, t_{j+2}) - c(x^l, t_{j+1}) >= 0
-// holds when that wait is locally not beneficial. Strict prunes the wait edge when it holds for
-// any neighbour (the dissertation's rule), loose only when it holds for every neighbour.
-enum class Prune { kNone, kStrict, kLoose };
+// holds when that wait is locally not beneficial. The names are the released code's
+// (astar_tvc_wait_check.m): loose prunes the wait edge when it holds for any neighbour (the
+// rule their Sec. 6.2.1 study ran), strict only when it holds for every neighbour.
+enum class Prune { kNone, kLoose, kStrict };
 
 bool WaitPruned(const Setup& s, Prune prune, int k, int j, double alpha_w);
 

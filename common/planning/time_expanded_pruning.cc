@@ -1,4 +1,4 @@
-// The local no-wait pruning (3.9) of the time-expanded A*, in its strict and loose forms (see
+// The local no-wait pruning (3.9) of the time-expanded A*, in its loose and strict forms (see
 // Prune in time_expanded_internal.h): an approximation whose loss the studies report.
 #include <cstddef>
 
@@ -20,7 +20,7 @@ bool WaitPruned(const Setup& s, Prune prune, int k, int j, double alpha_w) {
     any = any || holds;
     all = all && holds;
   }
-  return prune == Prune::kStrict ? any : all;
+  return prune == Prune::kLoose ? any : all;
 }
 
 }  // namespace ipas::planning::time_expanded_detail

@@ -51,8 +51,8 @@ TEST(TimeExpandedPlanner, AStarReturnsTheDynamicProgrammeCostOnTheStudyField) {
   field::Grid grid(40, -10.0, 10.0);
   const int n_layers = static_cast<int>(std::floor(100.0 / grid.delta() + 1e-9)) + 1;
   ASSERT_EQ(n_layers, 196);
-  Eigen::MatrixXd c =
-      field::MovingPeaksField::Random(20, -10.0, 10.0, 5).Sample(grid, 0.0, grid.delta(), n_layers);
+  Eigen::MatrixXd c = field::MovingPeaksField::RandomReleasedStudy(20, -10.0, 10.0, 100.0, 5)
+                          .Sample(grid, 0.0, grid.delta(), n_layers);
   field::RescaleTo(c, 0.05, 1.0);
   TimeExpandedProblem p;
   p.grid = &grid;

@@ -17,7 +17,7 @@ namespace {
 using namespace time_expanded_testing;
 
 TEST(TimeExpandedPlanner, PrunedPlansEqualBruteForceOverThePrunedGraph) {
-  // The strict and loose rules of (3.9), enumerated independently on tiny instances.
+  // The loose and strict rules of (3.9), enumerated independently on tiny instances.
   util::Rng rng(14);
   for (int trial = 0; trial < 120; ++trial) {
     Instance in;
@@ -57,11 +57,11 @@ TEST(TimeExpandedPlanner, PruningNeverBeatsTheOptimumAndLosesItOnSomeInstances) 
     const double no_wait = PlanTimeExpanded(nw, TimedPlanner::kDynamicProgramme).cost;
     ExpectWellFormed(p, strict, "strict");
     ExpectWellFormed(p, loose, "loose");
-    // Loose prunes a subset of the strict rule's wait edges, and neither prunes moves:
-    // J* <= J_loose <= J_strict <= J_nw.
-    EXPECT_GE(loose.cost, optimum - kCostTol) << trial;
-    EXPECT_GE(strict.cost, loose.cost - kCostTol) << trial;
-    EXPECT_LE(strict.cost, no_wait + kCostTol) << trial;
+    // Strict prunes a subset of the loose rule's wait edges, and neither prunes moves:
+    // J* <= J_strict <= J_loose <= J_nw.
+    EXPECT_GE(strict.cost, optimum - kCostTol) << trial;
+    EXPECT_GE(loose.cost, strict.cost - kCostTol) << trial;
+    EXPECT_LE(loose.cost, no_wait + kCostTol) << trial;
     if (no_wait > optimum + kCostTol) {  // waiting pays here: can the pruned search find it?
       (strict.cost > optimum + kCostTol ? strict_lost : strict_optimal)++;
       (loose.cost > optimum + kCostTol ? loose_lost : loose_optimal)++;

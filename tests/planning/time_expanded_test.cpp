@@ -121,7 +121,7 @@ TEST(TimeExpandedPlanner, RefusesInvalidInput) {
   });
   for (const auto& [name, p] : bad)
     for (TimedPlanner planner :
-         {TimedPlanner::kDynamicProgramme, TimedPlanner::kAStar, TimedPlanner::kPrunedStrict})
+         {TimedPlanner::kDynamicProgramme, TimedPlanner::kAStar, TimedPlanner::kPrunedLoose})
       EXPECT_EQ(PlanTimeExpanded(p, planner).status, PlannerStatus::kInvalidInput) << name;
 }
 
@@ -179,7 +179,7 @@ TEST(TimeExpandedPlanner, RepeatedPlansAreIdentical) {
   Instance in;
   MakeInstance(&in, 8, 30, 0, rng);
   for (TimedPlanner planner :
-       {TimedPlanner::kDynamicProgramme, TimedPlanner::kAStar, TimedPlanner::kPrunedStrict}) {
+       {TimedPlanner::kDynamicProgramme, TimedPlanner::kAStar, TimedPlanner::kPrunedLoose}) {
     const TimedPath a = PlanTimeExpanded(in.problem, planner);
     const TimedPath b = PlanTimeExpanded(in.problem, planner);
     EXPECT_EQ(a.vertices, b.vertices);

@@ -41,7 +41,9 @@ inline double ReferenceWait(const WaitCost& w, int vertex, int layer, int waited
   return kInf;
 }
 
-enum class BrutePrune { kNone, kStrict, kLoose };
+// The released code's names: loose forbids a wait when (3.9) holds for any neighbour, strict
+// only when it holds for every neighbour.
+enum class BrutePrune { kNone, kLoose, kStrict };
 
 // (3.9) for waiting at k from layer j to j+1 with cost alpha_w, then moving to l.
 inline bool NoWaitConditionHolds(const Eigen::MatrixXd& c, double alpha_w, int k, int l, int j) {
@@ -79,7 +81,7 @@ inline double BruteForceMinimum(const TimeExpandedProblem& p, BrutePrune prune, 
             any = any || holds;
             all = all && holds;
           }
-          allowed = prune == BrutePrune::kStrict ? !any : !all;
+          allowed = prune == BrutePrune::kLoose ? !any : !all;
         }
       }
       if (allowed) dfs(v, j + 1, waited + 1, cost + c(j + 1, v) + wc);
@@ -125,7 +127,7 @@ inline const char* PolicyName(int which) {
 
 // A threat table with a random level per vertex and a random trend in time, so that waiting
 // pays on a good share of instances. Fading tables fall steeply everywhere until they reach 0,
-// where (3.9) fails for every neighbour at once and even the strict pruning keeps waits.
+// where (3.9) fails for every neighbour at once and even the loose pruning keeps waits.
 inline Eigen::MatrixXd RandomThreat(int n, int n_layers, util::Rng& rng, bool fading = false) {
   Eigen::MatrixXd c(n_layers, n);
   for (int v = 0; v < n; ++v) {

@@ -16,7 +16,8 @@ using ipas::planning::TimedPlanner;
 struct StudyField {
   ipas::field::Grid grid{40, -10.0, 10.0};
   int n_layers = static_cast<int>(std::floor(100.0 / grid.delta() + 1e-9)) + 1;
-  ipas::field::MovingPeaksField field = ipas::field::MovingPeaksField::Random(20, -10.0, 10.0, 7);
+  ipas::field::MovingPeaksField field =
+      ipas::field::MovingPeaksField::RandomReleasedStudy(20, -10.0, 10.0, 100.0, 7);
   Eigen::MatrixXd threat;
   ipas::planning::TimeExpandedProblem problem;
 
@@ -65,8 +66,8 @@ BENCHMARK(BM_PlanTimeExpanded)
     ->Args({static_cast<int>(TimedPlanner::kDynamicProgramme), 1})
     ->Args({static_cast<int>(TimedPlanner::kAStar), 1})
     ->Args({static_cast<int>(TimedPlanner::kAStarEuclidean), 1})
-    ->Args({static_cast<int>(TimedPlanner::kPrunedStrict), 1})
     ->Args({static_cast<int>(TimedPlanner::kPrunedLoose), 1})
+    ->Args({static_cast<int>(TimedPlanner::kPrunedStrict), 1})
     ->Args({static_cast<int>(TimedPlanner::kDynamicProgramme), 0})
     ->Args({static_cast<int>(TimedPlanner::kAStar), 0})
     ->Unit(benchmark::kMillisecond);

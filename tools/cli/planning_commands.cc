@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_authors_waiting.h"
 #include "bench_planners.h"
 #include "out_dir.h"
 #include "runtime/cli_numbers.h"
@@ -26,6 +27,8 @@ constexpr util::IntRange kDepths{1, 9};  // Table 6.1's D
 struct State {
   CLI::App* waiting = nullptr;
   CLI::App* planners = nullptr;
+  CLI::App* authors = nullptr;
+  study::AuthorsWaitingOptions authors_options;
   study::WaitingStudyOptions study;
   CLI::Option* study_fields = nullptr;
   bool quick = false, no_progress = false, no_plot = false, force = false;
@@ -64,7 +67,7 @@ void RegisterPlanningCommands(CLI::App& study, CLI::App& bench) {
   s.waiting = study.add_subcommand(
       "waiting",
       "Sec. 6.2.1: exact waiting vs no-wait plans and the local no-wait pruning (3.9) on "
-      "random moving-peaks fields");
+      "random moving-peaks fields drawn as the released study script draws them");
   s.study_fields =
       s.waiting->add_option("--fields", s.study.fields, "Number of random fields (default 2000)")
           ->check(IntegerIn({1, CliRanges::fields.hi}));
@@ -94,6 +97,16 @@ void RegisterPlanningCommands(CLI::App& study, CLI::App& bench) {
   s.planners->add_option("--depths", s.depths, "Table 6.1 depths D, e.g. 4-7 or 4,5 (default 4-7)")
       ->check(runtime::IntegerListIn(kDepths, 9));
   s.planners->add_option("--table61-out", s.table61_csv, "Write the Table 6.1 rows to this CSV");
+
+  s.authors = bench.add_subcommand(
+      "authors-waiting",
+      "Sec. 6.2.1 against the authors' released code: rebuild the fields that "
+      "tools/compare_authors_waiting exported from it and compare field values and the no-wait, "
+      "exhaustive and loose-pruned costs");
+  s.authors->add_option("dir", s.authors_options.dir, "Directory of field_<seed>.txt records")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  s.authors->add_option("--out", s.authors_options.csv, "Write the per-field rows to this CSV");
 }
 
 int RunPlanningCommands() {
@@ -107,6 +120,7 @@ int RunPlanningCommands() {
     if (o.out_dir.empty()) o.out_dir = UniqueDir("runs/study-waiting-" + UtcStamp());
     return study::RunWaitingStudy(o);
   }
+  if (s.authors != nullptr && s.authors->parsed()) return study::RunAuthorsWaiting(s.authors_options);
   if (s.planners != nullptr && s.planners->parsed()) {
     study::Table61Options t;
     if (s.table61) {

@@ -39,11 +39,12 @@ WaitingInstance DrawWaitingInstance(const WaitingSettings& s, std::uint64_t stud
   in.index = index;
   in.seed = util::MixSeed({study_seed, 0x3A17, static_cast<std::uint64_t>(index)});
   util::Rng rng(in.seed);
-  in.n_p = s.min_peaks + static_cast<int>(rng.Below(s.max_peaks - s.min_peaks + 1));
-  in.alpha_w = rng.Uniform(0.0, s.alpha_w_max);
-  in.alpha_m = rng.Uniform(0.0, s.alpha_m_max);
-  in.c_lo = rng.Uniform(0.0, s.c_lo_max);
-  in.field = field::MovingPeaksField::Random(in.n_p, s.lo, s.hi, util::MixSeed({in.seed, 1}));
+  in.alpha_w = s.alpha_w_max * rng.Uniform();
+  in.alpha_m = s.alpha_m_max * rng.Uniform();
+  in.n_p = s.min_peaks + static_cast<int>(std::lround((s.max_peaks - s.min_peaks) * rng.Uniform()));
+  in.field = field::MovingPeaksField::RandomReleasedStudy(in.n_p, s.lo, s.hi, s.t_final_s,
+                                                          util::MixSeed({in.seed, 1}));
+  in.c_lo = s.c_lo_max * rng.Uniform();
   return in;
 }
 
@@ -80,7 +81,9 @@ struct Row {
   bool ok = true;
   std::string error;
 
-  bool WaitingHelps() const { return j_nowait > j_wait * (1.0 + kRelMargin); }
+  // Against the released study's no-wait search (astar_tvc: Dijkstra on G), as the
+  // dissertation's share is.
+  bool WaitingHelps() const { return j_nowait_graph > j_wait * (1.0 + kRelMargin); }
   double Subopt(double j) const { return 100.0 * (j - j_wait) / j_wait; }
   bool Optimal(double j) const { return j <= j_wait * (1.0 + kRelMargin); }
 };
@@ -143,10 +146,10 @@ Row RunField(const WaitingSettings& s, const field::Grid& grid, std::uint64_t st
   };
   const planning::TimedPath astar = plan(planning::TimedPlanner::kAStar, &r.ms_astar, "A*");
   const planning::TimedPath dp = plan(planning::TimedPlanner::kDynamicProgramme, &r.ms_dp, "DP");
-  const planning::TimedPath strict =
-      plan(planning::TimedPlanner::kPrunedStrict, &r.ms_strict, "strict");
   const planning::TimedPath loose =
       plan(planning::TimedPlanner::kPrunedLoose, &r.ms_loose, "loose");
+  const planning::TimedPath strict =
+      plan(planning::TimedPlanner::kPrunedStrict, &r.ms_strict, "strict");
   p.allow_wait = false;
   const planning::TimedPath nowait = plan(planning::TimedPlanner::kAStar, &r.ms_nowait, "no-wait");
   const auto g0 = Clock::now();
@@ -242,35 +245,41 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
   const int n = static_cast<int>(rows.size());
   const int n_layers = s.Layers(grid);
   std::vector<Row> helps;
-  int over5 = 0, bad = 0, graph_helps = 0;
+  int over5 = 0, bad = 0, exact_helps = 0, exact_over5 = 0;
   for (const Row& r : rows) {
     bad += !r.ok;
     if (r.WaitingHelps()) helps.push_back(r);
-    over5 += r.Subopt(r.j_nowait) > 5.0;
-    graph_helps += r.j_nowait_graph > r.j_wait * (1.0 + kRelMargin);
+    over5 += r.Subopt(r.j_nowait_graph) > 5.0;
+    exact_helps += r.j_nowait > r.j_wait * (1.0 + kRelMargin);
+    exact_over5 += r.Subopt(r.j_nowait) > 5.0;
   }
   const int nh = static_cast<int>(helps.size());
   std::ostringstream md;
   char b[512];
-  md << "# Sec. 6.2.1 study: waiting vs no-wait on moving-peaks fields\n\n";
+  md << "# Sec. 6.2.1 study: waiting vs no-wait on the released study script's fields\n\n";
   std::snprintf(b, sizeof b,
                 "%d fields, seed %llu: %d x %d grid on [%g, %g]^2, speed %g, t_step %.6g s, "
-                "t_final %g s (%d layers, %d space-time states), N_P ~ U{%d..%d}, "
-                "alpha_w ~ U(0, %g), alpha_m ~ U(0, %g), field rescaled to [U(0, %g), 1], "
-                "start (%g, %g), goal (%g, %g). %d worker threads, %.1f s wall.\n\n",
+                "t_final %g s (%d layers, %d space-time states), N_P = %d + round(%d U), "
+                "initial and final peaks drawn alike (weight 1, centre uniform, spread per axis "
+                "uniform on +-%g), linear in between, alpha_w = %g U, alpha_m = %g U, field "
+                "rescaled to [%g U, 1], start (%g, %g), goal (%g, %g). %d worker threads, %.1f s "
+                "wall.\n\n",
                 n, static_cast<unsigned long long>(o.seed), s.n_r, s.n_r, s.lo, s.hi, s.speed_mps,
                 s.TStep(grid), s.t_final_s, n_layers, grid.size() * n_layers, s.min_peaks,
-                s.max_peaks, s.alpha_w_max, s.alpha_m_max, s.c_lo_max, s.lo, s.lo, s.hi, s.hi,
-                threads, wall_s);
+                s.max_peaks - s.min_peaks, 0.125 * (s.hi - s.lo), s.alpha_w_max, s.alpha_m_max, s.c_lo_max,
+                s.lo, s.lo, s.hi, s.hi, threads, wall_s);
   md << b;
-  md << "Waiting helps where J_nw > J_w (1 + 1e-9); suboptimality is 100 (J - J_w) / J_w with J_w "
-        "the exact waiting optimum (A*, checked against the dynamic programme on every field).\n\n";
+  md << "Waiting helps where J_nw > J_w (1 + 1e-9), J_nw the released study's no-wait search "
+        "(astar_tvc: Dijkstra on G, each vertex settled once); suboptimality is 100 (J - J_w) / "
+        "J_w with J_w the exact waiting optimum (A*, checked against the dynamic programme on "
+        "every field).\n\n";
   md << "## Waiting vs no-wait\n\n| quantity | this study | dissertation (2000 fields) |\n"
         "|---|---|---|\n";
   md << "| fields where waiting helps | " << Pct(nh, n) << " | 156 / 2000 (7.8%) |\n";
-  const Spread sub_all = SpreadOf(Column(rows, [](const Row& r) { return r.Subopt(r.j_nowait); }));
+  const Spread sub_all =
+      SpreadOf(Column(rows, [](const Row& r) { return r.Subopt(r.j_nowait_graph); }));
   const Spread sub_help =
-      SpreadOf(Column(helps, [](const Row& r) { return r.Subopt(r.j_nowait); }));
+      SpreadOf(Column(helps, [](const Row& r) { return r.Subopt(r.j_nowait_graph); }));
   std::snprintf(b, sizeof b,
                 "| no-wait suboptimality, all fields: median / p90 / max | %.4g / %.4g / %.4g%% | "
                 "max 25%% |\n",
@@ -282,8 +291,9 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
                 sub_help.median, sub_help.p90, sub_help.max);
   md << b;
   md << "| fields with no-wait suboptimality > 5% | " << Pct(over5, n) << " | < 1% |\n";
-  md << "| fields where the Dijkstra-on-G no-wait plan (Sec. 3.3.1) is suboptimal | "
-     << Pct(graph_helps, n) << " | - |\n";
+  md << "| against the exact no-wait optimum on G x T (may loiter back and forth): fields where "
+        "waiting helps / > 5% | "
+     << Pct(exact_helps, n) << " / " << Pct(exact_over5, n) << " | - |\n";
   const Spread falling =
       SpreadOf(Column(rows, [](const Row& r) { return 100.0 * r.falling_share; }));
   const Spread mean_c = SpreadOf(Column(rows, [](const Row& r) { return r.c_mean; }));
@@ -304,15 +314,15 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
         "| pruning | waiting-helps fields solved optimally | of those > 5% | mean loss | max loss "
         "| fields suboptimal (any) |\n|---|---|---|---|---|---|\n";
   int n_over5 = 0;
-  for (const Row& r : helps) n_over5 += r.Subopt(r.j_nowait) > 5.0;
+  for (const Row& r : helps) n_over5 += r.Subopt(r.j_nowait_graph) > 5.0;
   for (int which = 0; which < 2; ++which) {
-    auto j = [which](const Row& r) { return which == 0 ? r.j_strict : r.j_loose; };
+    auto j = [which](const Row& r) { return which == 0 ? r.j_loose : r.j_strict; };
     int found = 0, found5 = 0, lost_any = 0;
     double loss_sum = 0, loss_max = 0;
     for (const Row& r : helps) {
       if (r.Optimal(j(r))) {
         ++found;
-        found5 += r.Subopt(r.j_nowait) > 5.0;
+        found5 += r.Subopt(r.j_nowait_graph) > 5.0;
       }
     }
     for (const Row& r : rows) {
@@ -321,14 +331,18 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
       loss_sum += l;
       loss_max = std::max(loss_max, l);
     }
-    md << "| " << (which == 0 ? "strict (any neighbour)" : "loose (every neighbour)") << " | "
+    md << "| "
+       << (which == 0 ? "loose (prunes where (3.9) holds for any neighbour; the study's)"
+                      : "strict (prunes where (3.9) holds for every neighbour)")
+       << " | "
        << Pct(found, nh) << " | " << Pct(found5, n_over5) << " | ";
     std::snprintf(b, sizeof b, "%.4g%% | %.4g%% | %s |\n", n ? loss_sum / n : 0.0, loss_max,
                   Pct(lost_any, n).c_str());
     md << b;
   }
-  md << "\nDissertation: 13 of the 156 waiting paths found with the local check, 57% of those "
-        "with > 5% benefit.\n\n";
+  md << "\nDissertation (the released code's loose check): 13 of the 156 waiting paths found, "
+        "57% of those with > 5% benefit. Loose and strict are the released code's names "
+        "(astar_tvc_wait_check.m).\n\n";
 
   md << "## Nodes expanded and wall time per planner\n\n"
         "| planner | expanded median / p90 / max | time [ms] median / p90 / max |\n"
@@ -344,13 +358,14 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
        [](const Row& r) { return r.ms_astar; }},
       {"waiting, dynamic programme (exact)", [](const Row& r) { return double(r.exp_dp); },
        [](const Row& r) { return r.ms_dp; }},
-      {"waiting, A* pruned strict", [](const Row& r) { return double(r.exp_strict); },
-       [](const Row& r) { return r.ms_strict; }},
       {"waiting, A* pruned loose", [](const Row& r) { return double(r.exp_loose); },
        [](const Row& r) { return r.ms_loose; }},
+      {"waiting, A* pruned strict", [](const Row& r) { return double(r.exp_strict); },
+       [](const Row& r) { return r.ms_strict; }},
       {"no-wait, A* on G x T (exact)", [](const Row& r) { return double(r.exp_nowait); },
        [](const Row& r) { return r.ms_nowait; }},
-      {"no-wait, Dijkstra on G", nullptr, [](const Row& r) { return r.ms_nowait_graph; }},
+      {"no-wait, Dijkstra on G (the released astar_tvc)", nullptr,
+       [](const Row& r) { return r.ms_nowait_graph; }},
   };
   for (const Col& c : cols) {
     const Spread t = SpreadOf(Column(rows, c.ms));
@@ -365,9 +380,9 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
     md << b;
   }
   const Spread ratio =
-      SpreadOf(Column(rows, [](const Row& r) { return r.ms_astar / std::max(r.ms_nowait, 1e-6); }));
+      SpreadOf(Column(rows, [](const Row& r) { return r.ms_astar / std::max(r.ms_nowait_graph, 1e-6); }));
   std::snprintf(b, sizeof b,
-                "\nTime ratio waiting A* / no-wait A* per field: median %.3g, p90 %.3g, max %.3g "
+                "\nTime ratio waiting A* / no-wait Dijkstra on G per field: median %.3g, p90 %.3g, max %.3g "
                 "(dissertation: 30-300x, MATLAB Dijkstra).\n",
                 ratio.median, ratio.p90, ratio.max);
   md << b;

@@ -1,6 +1,6 @@
-// `ipas study waiting`: the Monte Carlo study of Sec. 6.2.1 on the chapter 3 moving-peaks
-// fields: exact waiting plans against no-wait plans and the strict and loose local no-wait
-// pruning (3.9). Deterministic for a given seed whatever the thread count (every field has its
+// `ipas study waiting`: the Monte Carlo study of Sec. 6.2.1 on the released study script's
+// moving-peaks fields: exact waiting plans against no-wait plans and the loose and strict local
+// no-wait pruning (3.9). Deterministic for a given seed whatever the thread count (every field has its
 // own derived seed); only the wall times vary. Also the shared field draw of `ipas bench
 // planners`.
 #pragma once
@@ -29,8 +29,11 @@ struct WaitingSettings {
   int Layers(const field::Grid& grid) const;
 };
 
-// One field of the study: N_P ~ U{3..40}, alpha_w ~ U(0, 0.1), alpha_m ~ U(0, 1), the table
-// rescaled to [c_lo, 1] with c_lo ~ U(0, 0.1).
+// One field of the study, drawn as the released script draws it: alpha_w = 0.1 U, alpha_m = U,
+// N_P = 3 + round(37 U) (so 3 and 40 are half as likely as the others); each peak's initial and
+// final coefficients alike (field::MovingPeaksField::RandomReleasedStudy); the table rescaled to
+// [c_lo, 1] with c_lo = 0.1 U. U is our generator's, not MATLAB's: the draws follow theirs in
+// law, not in value.
 struct WaitingInstance {
   int index = 0;
   std::uint64_t seed = 0;  // the field's own seed
