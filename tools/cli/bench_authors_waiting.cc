@@ -103,6 +103,9 @@ int RunAuthorsWaiting(const AuthorsWaitingOptions& o) {
   csv << "seed,n_p,values_compared,max_value_diff,nowait_theirs,nowait_ours,wait_theirs,"
          "wait_ours,waits_theirs,waits_ours,loose_theirs,loose_ours,equal\n";
   int bad = 0, helps = 0;
+  // Records without their costs (tools/authors_waiting/draw_fields.m: their draws, no planner
+  // run): our planners' counts only.
+  int draws = 0, draws_helps = 0, draws_over5 = 0, draws_loose_found = 0;
   auto same = [&](double a, double b) { return std::abs(a - b) <= o.cost_tol * std::abs(b); };
   for (const Field& f : fields) {
     try {
@@ -125,6 +128,17 @@ int RunAuthorsWaiting(const AuthorsWaitingOptions& o) {
           planning::PlanTimeExpanded(p, planning::TimedPlanner::kPrunedLoose);
       const planning::TimedPath nowait = planning::PlanNoWaitOnGraph(p);
       const double nw = nowait.cost * t_step, w = exact.cost * t_step, l = loose.cost * t_step;
+      if (!r.numbers.count("cost_wait")) {
+        ++draws;
+        if (nw > w * (1.0 + o.cost_tol)) {
+          ++draws_helps;
+          draws_over5 += nw > w * 1.05;
+          draws_loose_found += l <= w * (1.0 + o.cost_tol);
+        }
+        csv << f.seed << ',' << r.initial.cols() << ',' << compared << ',' << diff << ",," << nw
+            << ",," << w << ",," << exact.waits << ",," << l << ",\n";
+        continue;
+      }
       const double nw_t = r.Number("cost_nowait"), w_t = r.Number("cost_wait"),
                    l_t = r.Number("cost_wait_loose");
       const int waits_t = static_cast<int>(r.Number("waits"));
@@ -144,9 +158,16 @@ int RunAuthorsWaiting(const AuthorsWaitingOptions& o) {
       return 2;
     }
   }
-  const int n = static_cast<int>(fields.size());
+  const int n = static_cast<int>(fields.size()) - draws;
   std::printf("\n%d of %d fields equal; waiting helps (their costs) in %d of %d.\n", n - bad, n,
               helps, n);
+  if (draws > 0) {
+    std::printf(
+        "%d records of their draws without their costs, planned by ipas: waiting helps in %d "
+        "(%.1f%%), by more than 5%% in %d; the loose pruning solves %d of the %d.\n",
+        draws, draws_helps, 100.0 * draws_helps / draws, draws_over5, draws_loose_found,
+        draws_helps);
+  }
   if (!o.csv.empty()) util::WriteFileAtomically(o.csv, csv.str());
   return bad ? 1 : 0;
 }

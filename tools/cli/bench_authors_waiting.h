@@ -17,7 +17,8 @@ struct AuthorsWaitingOptions {
 };
 
 // Prints a markdown table, one row per field; returns 0 when every field agrees, 1 when one
-// does not, 2 when DIR holds no record or a record cannot be read.
+// does not, 2 when DIR holds no record or a record cannot be read. Records without their costs
+// (their draws only, tools/authors_waiting/draw_fields.m) are planned and counted, not compared.
 int RunAuthorsWaiting(const AuthorsWaitingOptions& options);
 
 }  // namespace ipas::study
