@@ -7,7 +7,6 @@
 
 #include "util/rng.h"
 
-
 namespace ipas::field {
 
 namespace {
@@ -93,7 +92,8 @@ Eigen::MatrixXd MovingPeaksField::Sample(const Grid& grid, double t0, double t_s
   const int nr = grid.n_r(), n = grid.size();
   Eigen::MatrixXd out(std::max(n_layers, 0), n);
   // Both kernels factor over the axes: exp(-dx^2 / 2s_x^2 - dy^2 / 2s_y^2) =
-  // exp(-dx^2 / 2s_x^2) exp(-dy^2 / 2s_y^2), so a layer costs a few exponentials per peak, not N_G.
+  // exp(-dx^2 / 2s_x^2) exp(-dy^2 / 2s_y^2), so a layer costs a few exponentials per peak, not
+  // N_G.
   // Four peaks share one pass over the layer, so the layer is loaded and stored a quarter as
   // often (the pass is bound by memory traffic, not arithmetic).
   const int np = static_cast<int>(peaks_.size());

@@ -146,8 +146,8 @@ int RunAuthorsWaiting(const AuthorsWaitingOptions& o) {
                       waits_t == exact.waits;
       bad += !ok;
       helps += nw_t > w_t * (1.0 + o.cost_tol);
-      std::printf("| %d | %d | %.2g (%ld) | %.10g | %.10g | %.10g | %.10g | %d / %d | %.10g | %.10g "
-                  "| %s |\n",
+      std::printf("| %d | %d | %.2g (%ld) | %.10g | %.10g | %.10g | %.10g | %d / %d | %.10g | "
+                  "%.10g | %s |\n",
                   f.seed, static_cast<int>(r.initial.cols()), diff, compared, nw_t, nw, w_t, w,
                   waits_t, exact.waits, l_t, l, ok ? "yes" : "**no**");
       csv << f.seed << ',' << r.initial.cols() << ',' << compared << ',' << diff << ',' << nw_t

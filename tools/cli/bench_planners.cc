@@ -53,10 +53,12 @@ const Planner kPlanners[] = {
     {"waiting, A* Manhattan (exact)", true, planning::TimedPlanner::kAStar},
     {"waiting, A* Euclidean (3.3) (exact)", true, planning::TimedPlanner::kAStarEuclidean},
     {"waiting, A* pruned loose (3.9, any neighbour)", true, planning::TimedPlanner::kPrunedLoose},
-    {"waiting, A* pruned strict (3.9, every neighbour)", true, planning::TimedPlanner::kPrunedStrict},
+    {"waiting, A* pruned strict (3.9, every neighbour)", true,
+     planning::TimedPlanner::kPrunedStrict},
     {"no-wait, A* Manhattan (exact)", false, planning::TimedPlanner::kAStar},
     {"no-wait, dynamic programme (exact)", false, planning::TimedPlanner::kDynamicProgramme},
-    {"no-wait, Dijkstra on G (Sec. 3.3.1, astar_tvc, IPAST's)", false, planning::TimedPlanner::kAStar, true},
+    {"no-wait, Dijkstra on G (Sec. 3.3.1, astar_tvc, IPAST's)", false,
+     planning::TimedPlanner::kAStar, true},
 };
 
 }  // namespace

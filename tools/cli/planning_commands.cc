@@ -120,7 +120,9 @@ int RunPlanningCommands() {
     if (o.out_dir.empty()) o.out_dir = UniqueDir("runs/study-waiting-" + UtcStamp());
     return study::RunWaitingStudy(o);
   }
-  if (s.authors != nullptr && s.authors->parsed()) return study::RunAuthorsWaiting(s.authors_options);
+  if (s.authors != nullptr && s.authors->parsed()) {
+    return study::RunAuthorsWaiting(s.authors_options);
+  }
   if (s.planners != nullptr && s.planners->parsed()) {
     study::Table61Options t;
     if (s.table61) {

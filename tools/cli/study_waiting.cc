@@ -266,8 +266,8 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
                 "wall.\n\n",
                 n, static_cast<unsigned long long>(o.seed), s.n_r, s.n_r, s.lo, s.hi, s.speed_mps,
                 s.TStep(grid), s.t_final_s, n_layers, grid.size() * n_layers, s.min_peaks,
-                s.max_peaks - s.min_peaks, 0.125 * (s.hi - s.lo), s.alpha_w_max, s.alpha_m_max, s.c_lo_max,
-                s.lo, s.lo, s.hi, s.hi, threads, wall_s);
+                s.max_peaks - s.min_peaks, 0.125 * (s.hi - s.lo), s.alpha_w_max, s.alpha_m_max,
+                s.c_lo_max, s.lo, s.lo, s.hi, s.hi, threads, wall_s);
   md << b;
   md << "Waiting helps where J_nw > J_w (1 + 1e-9), J_nw the released study's no-wait search "
         "(astar_tvc: Dijkstra on G, each vertex settled once); suboptimality is 100 (J - J_w) / "
@@ -380,9 +380,12 @@ std::string Summary(const WaitingStudyOptions& o, const field::Grid& grid,
     md << b;
   }
   const Spread ratio =
-      SpreadOf(Column(rows, [](const Row& r) { return r.ms_astar / std::max(r.ms_nowait_graph, 1e-6); }));
+      SpreadOf(Column(rows, [](const Row& r) {
+        return r.ms_astar / std::max(r.ms_nowait_graph, 1e-6);
+      }));
   std::snprintf(b, sizeof b,
-                "\nTime ratio waiting A* / no-wait Dijkstra on G per field: median %.3g, p90 %.3g, max %.3g "
+                "\nTime ratio waiting A* / no-wait Dijkstra on G per field: median %.3g, p90 %.3g, "
+                "max %.3g "
                 "(dissertation: 30-300x, MATLAB Dijkstra).\n",
                 ratio.median, ratio.p90, ratio.max);
   md << b;

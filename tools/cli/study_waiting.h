@@ -1,8 +1,8 @@
 // `ipas study waiting`: the Monte Carlo study of Sec. 6.2.1 on the released study script's
 // moving-peaks fields: exact waiting plans against no-wait plans and the loose and strict local
-// no-wait pruning (3.9). Deterministic for a given seed whatever the thread count (every field has its
-// own derived seed); only the wall times vary. Also the shared field draw of `ipas bench
-// planners`.
+// no-wait pruning (3.9). Deterministic for a given seed whatever the thread count (every field
+// has its own derived seed); only the wall times vary. Also the shared field draw of `ipas
+// bench planners`.
 #pragma once
 
 #include <cstdint>
