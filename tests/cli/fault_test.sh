@@ -25,6 +25,20 @@ scenario() {  # n_s, then the faults section's lines
   sed -e "s/^  n_s: 2/  n_s: $n/" "$base" > "$tmp/s.yaml"
   printf '%s\n' "$@" >> "$tmp/s.yaml"
 }
+# Once the command $1 (it prints a count) reaches 100 + (pid mod 150), SIGKILLs the processes
+# matching $2 from outside: a moment they did not choose. Leaves the last count in n; fails when
+# the mission ($run) ended first.
+kill_from_outside() {
+  local count="$1" pattern="$2" want=$(( 100 + $$ % 150 ))
+  n=0
+  for _ in $(seq 3000); do
+    n=$(eval "$count" 2>/dev/null || echo 0)
+    if [ "$n" -ge "$want" ]; then pkill -KILL -f "$pattern" && return 0; break; fi
+    kill -0 "$run" 2>/dev/null || break
+    sleep 0.005
+  done
+  fail "the mission ended before the process matching '$pattern' could be killed"
+}
 no_leftovers() {
   sleep 0.5
   if pgrep -f -- "--scenario $tmp/" >/dev/null; then pgrep -af -- "--scenario $tmp/"; fail "a mission process outlived the mission"; fi
@@ -163,15 +177,8 @@ PY
     "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1 &
     run=$!
     if [ "$case_name" = actor_kill_anywhere ]; then
-      # Kill once the journal has 100 + (pid mod 150) ticks: a moment the actor did not choose.
-      want=$(( 100 + $$ % 150 )); killed=0
-      for _ in $(seq 3000); do
-        n=$(grep -c '"type":"tick"' "$tmp/d/checkpoint/journal.jsonl" 2>/dev/null || echo 0)
-        if [ "$n" -ge "$want" ]; then pkill -KILL -f "ipas_actor --scenario $tmp/" && killed=1; break; fi
-        kill -0 "$run" 2>/dev/null || break
-        sleep 0.005
-      done
-      [ "$killed" -eq 1 ] || fail "the mission ended before the actor could be killed"
+      # Kill once the journal has 100 + (pid mod 150) ticks.
+      kill_from_outside "grep -c '\"type\":\"tick\"' '$tmp/d/checkpoint/journal.jsonl'" "ipas_actor --scenario $tmp/"
       echo "killed the actor from outside after $n journaled ticks"
     fi
     wait "$run"; rc=$?
@@ -274,14 +281,9 @@ PY
     "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/d" --no-plot --quiet > "$tmp/d.log" 2>&1 &
     run=$!
     if [ "$case_name" = sensor_kill_anywhere ]; then
-      want=$(( 100 + $$ % 150 )); killed=0
-      for _ in $(seq 3000); do
-        n=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["tick"])' "$tmp/d/checkpoint/sensor_1.json" 2>/dev/null || echo 0)
-        if [ "$n" -ge "$want" ]; then pkill -KILL -f "ipas_sensor_agent --scenario $tmp/.* --id 1 " && killed=1; break; fi
-        kill -0 "$run" 2>/dev/null || break
-        sleep 0.005
-      done
-      [ "$killed" -eq 1 ] || fail "the mission ended before sensor 1 could be killed"
+      # Kill once sensor 1's checkpoint is of tick 100 + (pid mod 150) or later.
+      kill_from_outside "/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))[\"tick\"])' '$tmp/d/checkpoint/sensor_1.json'" \
+        "ipas_sensor_agent --scenario $tmp/.* --id 1 "
       echo "killed sensor 1 from outside at its checkpoint of tick $n"
     fi
     wait "$run"; rc=$?
