@@ -16,7 +16,7 @@ transport::ParticipantOptions Participant(const ProcessOptions& o) {
                  "in its own partition and never match this mission's", other);
   };
   if (!o.discovery_server.empty() && !transport::ParseDiscoveryServer(o.discovery_server, &po))
-    throw std::invalid_argument("the discovery server must be ADDR:PORT (IPv4), got '" +
+    throw std::invalid_argument("the discovery server must be ADDR:PORT or ADDR:PORT,ADDR:PORT (IPv4), got '" +
                                 o.discovery_server + "'");
   if (o.security.enabled()) {
     po.security.identity_ca = o.security.identity_ca;

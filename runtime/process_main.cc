@@ -44,7 +44,8 @@ void AddOptions(CLI::App& app, CommandLine* cl, const char* name, bool takes_sen
       ->check(NumberIn(CliRanges::wait_s));
   app.add_option("--discovery-server", discovery_server,
                  "ADDR:PORT of a Fast DDS Discovery Server (fast-discovery-server -i 0) to be a "
-                 "client of, no multicast; overrides the scenario's deployment section");
+                 "client of, no multicast; ADDR:PORT,ADDR:PORT for a redundant pair (the second "
+                 "is -i 1); overrides the scenario's deployment section");
   if (takes_sensor_id)
     app.add_option("--id", o.sensor_id, "Sensor id, 0..N_S-1")
         ->required()
@@ -93,14 +94,16 @@ int ApplyScenario(const config::Scenario& sc, const CommandLine& cl, const char*
   if (!discovery_server.empty()) {
     transport::ParticipantOptions probe;
     if (!transport::ParseDiscoveryServer(discovery_server, &probe)) {
-      std::fprintf(stderr, "%s: error: --discovery-server: must be ADDR:PORT (IPv4 address, "
-                   "port 1-65535), got '%s'\n", name, discovery_server.c_str());
+      std::fprintf(stderr, "%s: error: --discovery-server: must be ADDR:PORT or ADDR:PORT,ADDR:PORT "
+                   "(IPv4 addresses, ports 1-65535), got '%s'\n", name, discovery_server.c_str());
       return 2;
     }
     o.discovery_server = discovery_server;
   } else if (sc.deployment.present && sc.deployment.discovery == "server") {
-    o.discovery_server =
-        sc.deployment.server_address + ":" + std::to_string(sc.deployment.server_port);
+    std::vector<transport::DiscoveryServerAddress> servers;
+    for (const config::DeploymentServer& srv : sc.deployment.servers)
+      servers.push_back({srv.address, srv.port});
+    o.discovery_server = transport::DiscoveryServerList(servers);
   }
   if (o.realtime_factor > 0.0 && sc.kind != "ipast") {
     spdlog::error("--realtime: static IPAS (kind: ipas) has no clock; lockstep only");

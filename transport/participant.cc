@@ -55,7 +55,15 @@ void LoadProfiles(const std::string& path) {
   loaded.insert(path);
 }
 
-bool ParseDiscoveryServer(const std::string& addr_port, ParticipantOptions* options) {
+std::string DiscoveryServerPrefix(int id) {
+  char b[4];
+  std::snprintf(b, sizeof b, "%02x", id & 0xff);
+  return std::string("44.53.") + b + ".5f.45.50.52.4f.53.49.4d.41";
+}
+
+namespace {
+
+bool ParseOneServer(const std::string& addr_port, DiscoveryServerAddress* out) {
   const auto colon = addr_port.rfind(':');
   if (colon == std::string::npos) return false;
   const std::string addr = addr_port.substr(0, colon), port = addr_port.substr(colon + 1);
@@ -65,10 +73,40 @@ bool ParseDiscoveryServer(const std::string& addr_port, ParticipantOptions* opti
     return false;
   const int p = std::stoi(port);
   if (p < 1 || p > 65535) return false;
-  options->discovery = Discovery::kServer;
-  options->server_address = addr;
-  options->server_port = p;
+  out->address = addr;
+  out->port = p;
   return true;
+}
+
+}  // namespace
+
+bool ParseDiscoveryServer(const std::string& list, ParticipantOptions* options) {
+  std::vector<DiscoveryServerAddress> servers;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', from);
+    DiscoveryServerAddress one;
+    if (!ParseOneServer(list.substr(from, comma == std::string::npos ? std::string::npos
+                                                                     : comma - from),
+                        &one))
+      return false;
+    for (const DiscoveryServerAddress& s : servers)
+      if (s.address == one.address && s.port == one.port) return false;
+    servers.push_back(one);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  if (servers.size() > static_cast<std::size_t>(kMaxDiscoveryServers)) return false;
+  options->discovery = Discovery::kServer;
+  options->servers = servers;
+  return true;
+}
+
+std::string DiscoveryServerList(const std::vector<DiscoveryServerAddress>& servers) {
+  std::string s;
+  for (const DiscoveryServerAddress& a : servers)
+    s += (s.empty() ? "" : ",") + a.address + ":" + std::to_string(a.port);
+  return s;
 }
 
 SecurityFiles SecurityFilesFor(const std::string& dir, const std::string& role) {
@@ -160,24 +198,31 @@ void AddSecurity(const SecurityFiles& f, dds::DomainParticipantQos* qos) {
 // multicast; it reaches the server at its unicast locator, with the server's GUID prefix).
 void MakeDiscoveryClient(const ParticipantOptions& options, dds::DomainParticipantQos* qos) {
   namespace rtps = eprosima::fastrtps::rtps;
-  in_addr probe{};
-  if (inet_pton(AF_INET, options.server_address.c_str(), &probe) != 1 ||
-      options.server_port < 1 || options.server_port > 65535) {
-    throw std::invalid_argument("transport: the discovery server must be an IPv4 address and a "
-                                "port in [1, 65535], got '" + options.server_address + ":" +
-                                std::to_string(options.server_port) + "'");
-  }
-  eprosima::fastdds::rtps::RemoteServerAttributes server;
-  server.ReadguidPrefix(kDiscoveryServerPrefix);
-  rtps::Locator_t locator;
-  locator.kind = LOCATOR_KIND_UDPv4;
-  rtps::IPLocator::setIPv4(locator, options.server_address);
-  locator.port = static_cast<uint32_t>(options.server_port);
-  server.metatrafficUnicastLocatorList.push_back(locator);
+  if (options.servers.empty() ||
+      options.servers.size() > static_cast<std::size_t>(kMaxDiscoveryServers))
+    throw std::invalid_argument("transport: a discovery client needs 1 to " +
+                                std::to_string(kMaxDiscoveryServers) + " servers, got " +
+                                std::to_string(options.servers.size()));
   auto& disc = qos->wire_protocol().builtin.discovery_config;
   disc.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
   disc.m_DiscoveryServers.clear();
-  disc.m_DiscoveryServers.push_back(server);
+  for (std::size_t id = 0; id < options.servers.size(); ++id) {
+    const DiscoveryServerAddress& a = options.servers[id];
+    in_addr probe{};
+    if (inet_pton(AF_INET, a.address.c_str(), &probe) != 1 || a.port < 1 || a.port > 65535) {
+      throw std::invalid_argument("transport: a discovery server must be an IPv4 address and a "
+                                  "port in [1, 65535], got '" + a.address + ":" +
+                                  std::to_string(a.port) + "'");
+    }
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    server.ReadguidPrefix(DiscoveryServerPrefix(static_cast<int>(id)).c_str());
+    rtps::Locator_t locator;
+    locator.kind = LOCATOR_KIND_UDPv4;
+    rtps::IPLocator::setIPv4(locator, a.address);
+    locator.port = static_cast<uint32_t>(a.port);
+    server.metatrafficUnicastLocatorList.push_back(locator);
+    disc.m_DiscoveryServers.push_back(server);
+  }
   // No multicast locators of our own either.
   qos->wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
   qos->wire_protocol().default_multicast_locator_list.clear();
@@ -228,8 +273,7 @@ void ParticipantCore::CreateParticipant(const ParticipantOptions& options, const
         "transport: cannot create a DDS participant on domain " +
         std::to_string(options.domain_id) + " with profile '" + options.profile + "'" +
         (options.discovery == Discovery::kServer
-             ? " as a client of the discovery server " + options.server_address + ":" +
-                   std::to_string(options.server_port)
+             ? " as a client of the discovery server(s) " + DiscoveryServerList(options.servers)
              : std::string()) +
         (options.security.enabled()
              ? " with DDS-Security (Fast DDS refused the credentials: identity CA '" +

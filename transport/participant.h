@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -34,8 +35,17 @@ void LoadProfiles(const std::string& path);
 // How a participant finds its peers.
 enum class Discovery {
   kMulticast,  // simple discovery (SPDP over multicast), as the profile says
-  kServer,     // Discovery Server client of `fast-discovery-server -i 0`: no multicast at all
+  kServer,     // Discovery Server client (fast-discovery-server -i 0, -i 1, ...): no multicast
 };
+
+// A discovery server the participant is a client of: its IPv4 address and UDP port.
+struct DiscoveryServerAddress {
+  std::string address;
+  int port = 11811;
+};
+
+// At most this many servers: a redundant pair, ids 0 and 1.
+inline constexpr int kMaxDiscoveryServers = 2;
 
 // DDS-Security credentials (Fast DDS built-in plugins builtin.PKI-DH, builtin.Access-Permissions,
 // builtin.AES-GCM-GMAC), as made by tools/make_security. Plain absolute or relative file paths;
@@ -60,9 +70,10 @@ struct ParticipantOptions {
   std::string profiles_file;                // empty: DefaultProfilesFile()
   std::string profile = kParticipantProfile;
   Discovery discovery = Discovery::kMulticast;
-  // Discovery::kServer only: the server's IPv4 address and UDP port.
-  std::string server_address;
-  int server_port = 11811;
+  // Discovery::kServer only: server i runs `fast-discovery-server -i i` at servers[i]. With two
+  // (a redundant pair) every participant registers with both, so either alone keeps discovery
+  // going; the servers need not know each other.
+  std::vector<DiscoveryServerAddress> servers;
   // Empty (the default): no DDS-Security. Set: authentication, access control and encryption;
   // such a participant only ever talks to participants authenticated by the same CA.
   SecurityFiles security;
@@ -80,12 +91,16 @@ struct ParticipantOptions {
   std::function<void(const std::string&)> on_other_mission;
 };
 
-// The GUID prefix of `fast-discovery-server -i 0` (Fast DDS's DEFAULT_ROS2_SERVER_GUIDPREFIX).
-inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
+// The GUID prefix of `fast-discovery-server -i id` (id 0: Fast DDS's
+// DEFAULT_ROS2_SERVER_GUIDPREFIX; the id is its third octet).
+std::string DiscoveryServerPrefix(int id);
 
-// Parses "ADDR:PORT" (IPv4 dotted quad, port 1..65535) into options.discovery = kServer and
-// its address and port; false (options unchanged) when it is not of that form.
-bool ParseDiscoveryServer(const std::string& addr_port, ParticipantOptions* options);
+// Parses "ADDR:PORT" or "ADDR:PORT,ADDR:PORT" (IPv4 dotted quads, ports 1..65535, at most
+// kMaxDiscoveryServers, no address:port twice) into options.discovery = kServer and
+// options.servers; false (options unchanged) when it is not of that form.
+bool ParseDiscoveryServer(const std::string& list, ParticipantOptions* options);
+// "ADDR:PORT[,ADDR:PORT]" of servers (what ParseDiscoveryServer reads).
+std::string DiscoveryServerList(const std::vector<DiscoveryServerAddress>& servers);
 
 namespace detail {
 

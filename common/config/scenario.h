@@ -34,15 +34,21 @@ struct DeploymentHost {
   std::vector<int> sensors;  // ascending
 };
 
+// A Fast DDS Discovery Server of the deployment: `fast-discovery-server -i ID` (ID its place in
+// deployment.server) on `host`, listening on address:port (UDP).
+struct DeploymentServer {
+  std::string host;
+  std::string address;
+  int port = 11811;
+};
+
 struct Deployment {
   bool present = false;                 // the scenario has a deployment: section
   std::string discovery = "multicast";  // multicast (SPDP) | server (Fast DDS Discovery Server)
   int domain = -1;                      // DDS domain id; -1: not set (ipas launch uses 0)
-  // discovery: server only: fast-discovery-server -i 0 runs on server_host, listening on
-  // server_address:server_port (UDP); every participant is its client.
-  std::string server_host;
-  std::string server_address;
-  int server_port = 11811;
+  // discovery: server only: one server, or a redundant pair (ids 0 and 1, on different hosts
+  // or ports); every participant is a client of each, so the mission outlives either one.
+  std::vector<DeploymentServer> servers;
   std::vector<DeploymentHost> hosts;    // in file order
 
   // The host named `name`, or nullptr.

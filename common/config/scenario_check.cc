@@ -124,13 +124,25 @@ void CheckHosts(const Deployment& d, int n_s, OptionProblems* out) {
 void CheckServer(const Deployment& d, OptionProblems* out) {
   std::string names;
   for (const DeploymentHost& h : d.hosts) names += (names.empty() ? "" : " | ") + h.name;
-  if (!d.Host(d.server_host))
-    out->push_back({"server.host", "must be one of the deployment hosts (" + names + "), got '" +
-                                       d.server_host + "'"});
-  if (!IsIpv4(d.server_address))
-    out->push_back({"server.address",
-                    "must be an IPv4 address such as 10.77.0.1, got '" + d.server_address + "'"});
-  util::CheckInteger("server.port", d.server_port, DeploymentRanges::port, out);
+  if (d.servers.empty() || d.servers.size() > 2) {
+    out->push_back({"server", "must be one server {host, address, port} or a list of two (a "
+                              "redundant pair), got " + std::to_string(d.servers.size())});
+    return;
+  }
+  for (std::size_t i = 0; i < d.servers.size(); ++i) {
+    const DeploymentServer& srv = d.servers[i];
+    const std::string at = d.servers.size() == 1 ? "server." : "server[" + std::to_string(i) + "].";
+    if (!d.Host(srv.host))
+      out->push_back({at + "host", "must be one of the deployment hosts (" + names + "), got '" +
+                                       srv.host + "'"});
+    if (!IsIpv4(srv.address))
+      out->push_back({at + "address",
+                      "must be an IPv4 address such as 10.77.0.1, got '" + srv.address + "'"});
+    util::CheckInteger(at + "port", srv.port, DeploymentRanges::port, out);
+    if (i == 1 && srv.address == d.servers[0].address && srv.port == d.servers[0].port)
+      out->push_back({at + "port", "the pair's two servers cannot share the address and port " +
+                                       srv.address + ":" + std::to_string(srv.port)});
+  }
 }
 
 void CheckFault(const SensorFault& x, const std::string& at, int n_s, int final_tick,

@@ -73,26 +73,42 @@ void ParseHosts(const YAML::Node& hosts, const std::string& path, int n_s, Deplo
   }
 }
 
-// server: {host, address, port}, required with discovery: server and only allowed there.
-Section ParseServer(Section& dep, Deployment& d) {
-  const bool has_server = dep.Has("server");
-  Section srv = dep.Child("server");
-  if (d.discovery != "server") {
-    if (has_server) dep.Fail("server", "is only allowed with deployment.discovery: server");
-    return srv;
-  }
-  if (!has_server)
-    dep.Fail("server", "is required with deployment.discovery: server ({host, address, port})");
-  std::string names;
-  for (const DeploymentHost& h : d.hosts) names += (names.empty() ? "" : " | ") + h.name;
+// One server's {host, address, port}.
+DeploymentServer ParseOneServer(Section& srv, const std::string& names) {
+  DeploymentServer out;
   if (!srv.Has("host"))
     srv.Fail("host", "is required (the host that runs the server: " + names + ")");
-  d.server_host = srv.Text("host", "");
+  out.host = srv.Text("host", "");
   if (!srv.Has("address"))
     srv.Fail("address", "is required (the server host's IPv4 address the clients reach)");
-  d.server_address = srv.Text("address", "");
-  d.server_port = srv.Integer("port", d.server_port, DeploymentRanges::port);
-  return srv;
+  out.address = srv.Text("address", "");
+  out.port = srv.Integer("port", out.port, DeploymentRanges::port);
+  srv.Finish();
+  return out;
+}
+
+// server: {host, address, port}, or a list of two such (a redundant pair); required with
+// discovery: server and only allowed there.
+void ParseServer(const YAML::Node& dep_node, Section& dep, Deployment& d) {
+  const bool has_server = dep.Has("server");
+  if (d.discovery != "server") {
+    if (has_server) dep.Fail("server", "is only allowed with deployment.discovery: server");
+    dep.Child("server");  // listed among the known keys
+    return;
+  }
+  if (!has_server)
+    dep.Fail("server", "is required with deployment.discovery: server ({host, address, port}, "
+                       "or a list of two for a redundant pair)");
+  std::string names;
+  for (const DeploymentHost& h : d.hosts) names += (names.empty() ? "" : " | ") + h.name;
+  if (dep_node["server"].IsSequence()) {
+    std::vector<Section> list = dep.MapList("server", 2);
+    if (list.empty()) dep.Fail("server", "must list one or two servers, got an empty list");
+    for (Section& srv : list) d.servers.push_back(ParseOneServer(srv, names));
+  } else {
+    Section srv = dep.Child("server");
+    d.servers.push_back(ParseOneServer(srv, names));
+  }
 }
 }  // namespace
 
@@ -114,10 +130,9 @@ void ParseDeployment(const YAML::Node& root_node, Section& root, Scenario& s) {
              "sensor K, ...]})");
   dep.Child("hosts");  // marks the key as known
   ParseHosts(root_node["deployment"]["hosts"], dep.KeyPath("hosts"), s.ipas.n_s, &d);
-  const Section srv = ParseServer(dep, d);
+  ParseServer(root_node["deployment"], dep, d);
   d.present = true;
   RequireValidSoFar(s);
-  srv.Finish();
   dep.Finish();
 }
 
@@ -127,11 +142,21 @@ void EmitDeployment(YAML::Emitter& e, const Deployment& d) {
   e << YAML::Key << "discovery" << YAML::Value << d.discovery;
   if (d.domain >= 0) e << YAML::Key << "domain" << YAML::Value << d.domain;
   if (d.discovery == "server") {
-    e << YAML::Key << "server" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    e << YAML::Key << "host" << YAML::Value << d.server_host;
-    e << YAML::Key << "address" << YAML::Value << d.server_address;
-    e << YAML::Key << "port" << YAML::Value << d.server_port;
-    e << YAML::EndMap;
+    auto one = [&](const DeploymentServer& srv) {
+      e << YAML::Flow << YAML::BeginMap;
+      e << YAML::Key << "host" << YAML::Value << srv.host;
+      e << YAML::Key << "address" << YAML::Value << srv.address;
+      e << YAML::Key << "port" << YAML::Value << srv.port;
+      e << YAML::EndMap;
+    };
+    e << YAML::Key << "server" << YAML::Value;
+    if (d.servers.size() == 1) {
+      one(d.servers[0]);
+    } else {
+      e << YAML::BeginSeq;
+      for (const DeploymentServer& srv : d.servers) one(srv);
+      e << YAML::EndSeq;
+    }
   }
   e << YAML::Key << "hosts" << YAML::Value << YAML::BeginMap;
   for (const DeploymentHost& h : d.hosts) {

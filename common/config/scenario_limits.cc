@@ -198,14 +198,27 @@ void CheckSizes(const Scenario& s, util::OptionProblems* out) {
 
 int ProcessShare::processes() const {
   if (in_process) return 1;
-  return (field_sim ? 1 : 0) + (actor ? 1 : 0) + sensors + (discovery_server ? 1 : 0);
+  return (field_sim ? 1 : 0) + (actor ? 1 : 0) + sensors + discovery_servers;
+}
+
+int LocalDiscoveryServers(const Scenario& s) {
+  if (s.deployment.present)
+    return s.deployment.discovery == "server" ? static_cast<int>(s.deployment.servers.size()) : 0;
+  return s.ipas.n_s >= kServerDiscoveryFromSensors ? 2 : 0;
+}
+
+int ServersOnHost(const Deployment& d, const std::string& host) {
+  if (!d.present || d.discovery != "server") return 0;
+  int n = 0;
+  for (const DeploymentServer& srv : d.servers) n += srv.host == host ? 1 : 0;
+  return n;
 }
 
 ProcessShare WholeMission(const Scenario& s, bool in_process) {
   ProcessShare p;
   p.sensors = s.ipas.n_s;
   p.in_process = in_process;
-  p.discovery_server = !in_process && s.deployment.present && s.deployment.discovery == "server";
+  p.discovery_servers = in_process ? 0 : LocalDiscoveryServers(s);
   return p;
 }
 

@@ -35,11 +35,22 @@ struct ProcessShare {
   bool actor = true;
   int sensors = 0;
   bool in_process = false;        // --engine inproc: one process holds every node
-  bool discovery_server = false;  // fast-discovery-server runs here too
+  int discovery_servers = 0;      // fast-discovery-server processes that run here too
   int processes() const;
 };
 // Every process of the mission on this machine, in process or distributed.
 ProcessShare WholeMission(const Scenario& s, bool in_process);
+
+// `ipas run` of a scenario without a deployment section uses a redundant pair of private
+// Discovery Servers from this many sensors on, multicast (simple discovery) below
+// (docs/DEPLOYMENT.md: simple discovery costs every participant every other participant).
+inline constexpr int kServerDiscoveryFromSensors = 16;
+// How many discovery servers `ipas run` (everything on this machine) starts for s: the
+// deployment's when it says discovery: server, 2 when it has no deployment and N_S >=
+// kServerDiscoveryFromSensors, else 0.
+int LocalDiscoveryServers(const Scenario& s);
+// How many of the deployment's servers run on `host`.
+int ServersOnHost(const Deployment& d, const std::string& host);
 
 // The memory a mission's share needs at its peak, by its dominant allocations (bytes; only the
 // big ones are counted). Measured against: a static mission of N_G 10^4, N_P 1600 (estimate

@@ -331,8 +331,7 @@ TEST(OptionsCheck, Deployment) {
            "on exactly one host)"},
           {[](Deployment& d) {
              d.discovery = "server";
-             d.server_host = "z";
-             d.server_address = "10.0.0.1";
+             d.servers = {{"z", "10.0.0.1", 11811}};
            },
            "server.host: must be one of the deployment hosts (a | b), got 'z'",
            std::string(kTwoHostsYaml) +
@@ -340,8 +339,7 @@ TEST(OptionsCheck, Deployment) {
            "deployment.server.host: must be one of the deployment hosts (a | b), got 'z'"},
           {[](Deployment& d) {
              d.discovery = "server";
-             d.server_host = "a";
-             d.server_address = "10.0.0.256";
+             d.servers = {{"a", "10.0.0.256", 11811}};
            },
            "server.address: must be an IPv4 address such as 10.77.0.1, got '10.0.0.256'",
            std::string(kTwoHostsYaml) +
@@ -350,9 +348,7 @@ TEST(OptionsCheck, Deployment) {
            "'10.0.0.256'"},
           {[](Deployment& d) {
              d.discovery = "server";
-             d.server_host = "a";
-             d.server_address = "10.0.0.1";
-             d.server_port = 0;
+             d.servers = {{"a", "10.0.0.1", 0}};
            },
            "server.port: must be an integer in [1, 65535], got 0",
            std::string(kTwoHostsYaml) +

@@ -138,9 +138,10 @@ TEST(Scenario, DeploymentIsReadAndRoundTrips) {
   ASSERT_TRUE(d.present);
   EXPECT_EQ(d.discovery, "server");
   EXPECT_EQ(d.domain, 17);
-  EXPECT_EQ(d.server_host, "a");
-  EXPECT_EQ(d.server_address, "10.77.0.1");
-  EXPECT_EQ(d.server_port, 11900);
+  ASSERT_EQ(d.servers.size(), 1u);
+  EXPECT_EQ(d.servers[0].host, "a");
+  EXPECT_EQ(d.servers[0].address, "10.77.0.1");
+  EXPECT_EQ(d.servers[0].port, 11900);
   ASSERT_EQ(d.hosts.size(), 3u);
   EXPECT_EQ(d.hosts[0].name, "a");  // file order
   EXPECT_TRUE(d.hosts[0].field_sim && d.hosts[0].actor && d.hosts[0].sensors.empty());
@@ -166,11 +167,28 @@ TEST(Scenario, DeploymentIsReadAndRoundTrips) {
       LoadScenario(std::string(IPAS_SOURCE_DIR) + "/configs/deploy/ipast_illustrative_3hosts.yaml");
   EXPECT_EQ(ex.deployment.discovery, "server");
   EXPECT_EQ(ex.deployment.hosts.size(), 3u);
-  EXPECT_EQ(ex.deployment.server_host, "a");
+  ASSERT_EQ(ex.deployment.servers.size(), 1u);
+  EXPECT_EQ(ex.deployment.servers[0].host, "a");
   // Apart from the deployment it is the illustrative mission.
   Scenario ill = LoadScenario(std::string(IPAS_SOURCE_DIR) + "/configs/ipast_illustrative.yaml");
   ill.deployment = ex.deployment;
   EXPECT_EQ(ScenarioToYaml(ill), ScenarioToYaml(ex));
+  // A redundant pair: a list of two servers, read in order (ids 0 and 1) and written back as a
+  // list; a single server stays a mapping.
+  std::string pair_yaml = kThreeHosts;
+  const std::string one = "  server: {host: a, address: 10.77.0.1, port: 11900}\n";
+  pair_yaml.replace(pair_yaml.find(one), one.size(),
+                    "  server:\n    - {host: a, address: 10.77.0.1, port: 11900}\n"
+                    "    - {host: b, address: 10.77.0.2}\n");
+  const Scenario pair = ParseScenario(pair_yaml);
+  ASSERT_EQ(pair.deployment.servers.size(), 2u);
+  EXPECT_EQ(pair.deployment.servers[1].host, "b");
+  EXPECT_EQ(pair.deployment.servers[1].address, "10.77.0.2");
+  EXPECT_EQ(pair.deployment.servers[1].port, 11811);
+  const std::string py = ScenarioToYaml(pair);
+  EXPECT_NE(py.find("server:\n    - {host: a"), std::string::npos) << py;
+  EXPECT_EQ(ScenarioToYaml(ParseScenario(py)), py);
+  EXPECT_EQ(y.find("server:\n    -"), std::string::npos) << y;
   // No deployment section: nothing is emitted.
   EXPECT_FALSE(DefaultScenario().deployment.present);
   EXPECT_EQ(ScenarioToYaml(DefaultScenario()).find("deployment"), std::string::npos);
@@ -233,7 +251,24 @@ TEST(Scenario, BadDeploymentIsRefusedWithThePathOfTheKey) {
       {"deployment: {domain: 233, hosts: {}}",
        "deployment.domain: must be an integer in [0, 232], got 233"},
       {two + "deployment:\n  discovery: server\n" + ok_hosts,
-       "deployment.server: is required with deployment.discovery: server ({host, address, port})"},
+       "deployment.server: is required with deployment.discovery: server ({host, address, port}, "
+       "or a list of two for a redundant pair)"},
+      {two + "deployment:\n  discovery: server\n  server: []\n" + ok_hosts,
+       "deployment.server: must list one or two servers, got an empty list"},
+      {two + "deployment:\n  discovery: server\n  server: [{host: a, address: 10.0.0.1}, "
+             "{host: a, address: 10.0.0.1, port: 1}, {host: b, address: 10.0.0.2}]\n" + ok_hosts,
+       "deployment.server: must have at most 2 items"},
+      {two + "deployment:\n  discovery: server\n  server: [{host: a, address: 10.0.0.1}, "
+             "{host: b}]\n" + ok_hosts,
+       "deployment.server[1].address: is required (the server host's IPv4 address the clients "
+       "reach)"},
+      {two + "deployment:\n  discovery: server\n  server: [{host: a, address: 10.0.0.1}, "
+             "{host: a, address: 10.0.0.1}]\n" + ok_hosts,
+       "deployment.server[1].port: the pair's two servers cannot share the address and port "
+       "10.0.0.1:11811"},
+      {two + "deployment:\n  discovery: server\n  server: [{host: a, address: 10.0.0.1}, "
+             "{host: z, address: 10.0.0.3}]\n" + ok_hosts,
+       "deployment.server[1].host: must be one of the deployment hosts (a | b), got 'z'"},
       {two + "deployment:\n  server: {host: a, address: 10.0.0.1}\n" + ok_hosts,
        "deployment.server: is only allowed with deployment.discovery: server"},
       {two + "deployment:\n  discovery: server\n  server: {address: 10.0.0.1}\n" + ok_hosts,

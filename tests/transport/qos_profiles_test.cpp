@@ -187,3 +187,27 @@ TEST(TransportQosProfiles, UnknownWriterProfileIsNamed) {
 }
 
 }  // namespace
+
+TEST(TransportQosProfiles, DiscoveryServerListIsParsedAndMisformsRefused) {
+  tr::ParticipantOptions o;
+  ASSERT_TRUE(tr::ParseDiscoveryServer("10.0.0.1:11811", &o));
+  EXPECT_EQ(o.discovery, tr::Discovery::kServer);
+  ASSERT_EQ(o.servers.size(), 1u);
+  EXPECT_EQ(o.servers[0].address, "10.0.0.1");
+  EXPECT_EQ(o.servers[0].port, 11811);
+  ASSERT_TRUE(tr::ParseDiscoveryServer("10.0.0.1:11811,10.0.0.2:11812", &o));
+  ASSERT_EQ(o.servers.size(), 2u);
+  EXPECT_EQ(o.servers[1].address, "10.0.0.2");
+  EXPECT_EQ(o.servers[1].port, 11812);
+  EXPECT_EQ(tr::DiscoveryServerList(o.servers), "10.0.0.1:11811,10.0.0.2:11812");
+  // Each refusal leaves the options as they were.
+  for (const char* bad : {"", "10.0.0.1", "10.0.0.1:0", "10.0.0.1:65536", "host:11811",
+                          "10.0.0.1:11811,", "10.0.0.1:11811,10.0.0.1:11811",
+                          "10.0.0.1:1,10.0.0.1:2,10.0.0.1:3", "10.0.0.1:11811;10.0.0.2:1"}) {
+    EXPECT_FALSE(tr::ParseDiscoveryServer(bad, &o)) << bad;
+    EXPECT_EQ(o.servers.size(), 2u) << bad;
+  }
+  // Server i's GUID prefix is fast-discovery-server -i i's: the id is the third octet.
+  EXPECT_EQ(tr::DiscoveryServerPrefix(0), "44.53.00.5f.45.50.52.4f.53.49.4d.41");
+  EXPECT_EQ(tr::DiscoveryServerPrefix(1), "44.53.01.5f.45.50.52.4f.53.49.4d.41");
+}

@@ -18,11 +18,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "config/scenario_limits.h"
 #include "config/yaml_reader.h"
 #include "mission_id.h"
 #include "mission_watch.h"
 #include "security_setup.h"
 #include "transport/mission.h"
+#include "transport/participant.h"
 #include "runtime/process_main.h"
 #include "transport/shm_files.h"
 #include "transport/shutdown.h"
@@ -221,39 +223,58 @@ int FreeUdpPort(const std::string& address) {
 std::string StartDiscovery(const config::Scenario& sc, const HostPlan& plan, ProcessGroup* group,
                            const std::string& log_dir) {
   const config::Deployment& d = sc.deployment;
-  if (!d.present || d.discovery != "server") return "";
-  std::string address = d.server_address;
-  int port = d.server_port;
+  std::vector<transport::DiscoveryServerAddress> servers;
+  std::vector<std::size_t> here;  // ids of the servers this machine runs
   if (plan.host.empty()) {
-    // Everything on this machine: a private server on the loopback, at a port nobody uses.
-    address = "127.0.0.1";
-    port = FreeUdpPort(address);
-    if (port == 0) throw std::runtime_error("no free UDP port on 127.0.0.1 for the discovery server");
-  } else if (plan.host != d.server_host) {
-    return address + ":" + std::to_string(port);
+    // Everything on this machine: private servers on the loopback, at ports nobody uses.
+    const int n = config::LocalDiscoveryServers(sc);
+    for (int i = 0; i < n; ++i) {
+      int port = 0;
+      for (int attempt = 0; attempt < 20 && port == 0; ++attempt) {
+        port = FreeUdpPort("127.0.0.1");
+        for (const auto& s : servers)
+          if (s.port == port) port = 0;
+      }
+      if (port == 0) throw std::runtime_error("no free UDP port on 127.0.0.1 for a discovery server");
+      servers.push_back({"127.0.0.1", port});
+      here.push_back(static_cast<std::size_t>(i));
+    }
+  } else {
+    if (!d.present || d.discovery != "server") return "";
+    for (std::size_t i = 0; i < d.servers.size(); ++i) {
+      servers.push_back({d.servers[i].address, d.servers[i].port});
+      if (d.servers[i].host == plan.host) here.push_back(i);
+    }
   }
-  ProcessSpec s;
-  s.name = "discovery server";
-  s.argv = {DiscoveryServerProgram(), "-i", "0", "-l", address, "-p", std::to_string(port)};
-  s.stop_signal = SIGINT;
-  if (!log_dir.empty()) s.log_file = log_dir + "/discovery_server.log";
-  const std::string where = address + ":" + std::to_string(port);
-  if (!group->Start(s))
-    throw std::runtime_error("cannot start the discovery server (" + s.argv[0] +
-                             ", Debian package fastdds-tools) on " + where);
-  // A server that cannot bind its address exits at once; say so instead of letting every
-  // client time out.
-  const std::size_t i = group->specs().size() - 1;
-  for (int k = 0; k < 30; ++k) {
-    if (!group->Running(i))
-      throw std::runtime_error("the discovery server on " + where + " exited at once (address "
-                               "not on this host, or port in use?" +
-                               (s.log_file.empty() ? std::string(")") : "; see " + s.log_file + ")"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (std::size_t id : here) {
+    ProcessSpec s;
+    s.name = id == 0 ? "discovery server" : "discovery server " + std::to_string(id);
+    const std::string port = std::to_string(servers[id].port);
+    s.argv = {DiscoveryServerProgram(), "-i", std::to_string(id), "-l", servers[id].address,
+              "-p", port};
+    s.stop_signal = SIGINT;
+    if (!log_dir.empty())
+      s.log_file = log_dir + (id == 0 ? "/discovery_server.log"
+                                      : "/discovery_server_" + std::to_string(id) + ".log");
+    const std::string where = servers[id].address + ":" + port;
+    if (!group->Start(s))
+      throw std::runtime_error("cannot start the discovery server (" + s.argv[0] +
+                               ", Debian package fastdds-tools) on " + where);
+    // A server that cannot bind its address exits at once; say so instead of letting every
+    // client time out.
+    const std::size_t i = group->specs().size() - 1;
+    for (int k = 0; k < 30; ++k) {
+      if (!group->Running(i))
+        throw std::runtime_error("the discovery server on " + where + " exited at once (address "
+                                 "not on this host, or port in use?" +
+                                 (s.log_file.empty() ? std::string(")") : "; see " + s.log_file + ")"));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::printf("discovery server (fast-discovery-server -i %zu) listening on %s\n", id,
+                where.c_str());
   }
-  std::printf("discovery server (fast-discovery-server -i 0) listening on %s\n", where.c_str());
   std::fflush(stdout);
-  return where;
+  return transport::DiscoveryServerList(servers);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -43,7 +43,7 @@ struct MissionLaunch {
   std::string out_dir;           // field_sim writes referee.json, the actor actor.json here
   int domain = 0;
   std::string mission;           // the mission id (--mission of every process); empty: the default
-  std::string discovery_server;  // ADDR:PORT of the Discovery Server; empty: multicast
+  std::string discovery_server;  // ADDR:PORT[,ADDR:PORT] of the Discovery Server(s); empty: multicast
   double wait_s = 0.0;           // > 0: --wait for every process (bound on a wait for a peer)
   double realtime_factor = 0.0;  // > 0: --realtime for every process; 0: lockstep
   double start_delay_s = 0.0;    // > 0: the field simulator's --start-delay
@@ -71,12 +71,13 @@ std::vector<ProcessSpec> MissionProcesses(const HostPlan& plan, const MissionLau
 // A UDP port on `address` nobody is bound to right now (0 when none could be found).
 int FreeUdpPort(const std::string& address);
 
-// The discovery server this machine must run for sc, started into `group`, and the ADDR:PORT the
-// mission processes must use ("" for multicast discovery):
-// - plan.host empty (ipas run, everything here) and deployment.discovery: server: a server on
-//   127.0.0.1 at a free port (the deployment's address is for several hosts);
-// - plan.host the deployment's server host: the deployment's server address and port;
-// - any other host: no server here, the deployment's address and port.
+// The discovery servers this machine must run for sc, started into `group`, and the
+// ADDR:PORT[,ADDR:PORT] the mission processes must use ("" for multicast discovery):
+// - plan.host empty (ipas run, everything here): config::LocalDiscoveryServers(sc) servers on
+//   127.0.0.1 at free ports (a deployment's addresses are for several hosts; without a
+//   deployment, a redundant pair from kServerDiscoveryFromSensors sensors on);
+// - plan.host one of the deployment's server hosts: its servers at their addresses and ports;
+// - every host: the processes are told every server of the deployment.
 // Throws std::runtime_error when fast-discovery-server cannot be started or exits at once.
 // The server's output goes to log_dir/discovery_server.log (log_dir empty: the launcher's).
 std::string StartDiscovery(const config::Scenario& sc, const HostPlan& plan, ProcessGroup* group,

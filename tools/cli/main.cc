@@ -129,7 +129,7 @@ void ValidateHere(const ipas::config::Scenario& sc) {
       host.field_sim = h.field_sim;
       host.actor = h.actor;
       host.sensors = static_cast<int>(h.sensors.size());
-      host.discovery_server = whole.discovery_server && h.name == sc.deployment.server_host;
+      host.discovery_servers = ipas::config::ServersOnHost(sc.deployment, h.name);
       shares.push_back(host);
     }
   }
@@ -365,7 +365,7 @@ int main(int argc, char** argv) {
       share.field_sim = plan.field_sim;
       share.actor = plan.actor;
       share.sensors = static_cast<int>(plan.sensors.size());
-      share.discovery_server = share.discovery_server && launch_host == sc.deployment.server_host;
+      share.discovery_servers = ipas::config::ServersOnHost(sc.deployment, launch_host);
       ipas::config::RequireRunnableHere(sc, share);
       ipas::cli::DistOptions dist;
       dist.domain = launch_domain >= 0 ? launch_domain
