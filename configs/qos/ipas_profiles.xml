@@ -11,9 +11,11 @@
     sensors) and the 20 ms writer heartbeat (a lost sample is repaired within ~20-100 ms;
     see the writer profile). Fast DDS refuses an entity whose max_samples is below
     max_instances * max_samples_per_instance, also on keyless topics. Writers offer AUTOMATIC
-    liveliness with a 1 s lease (announced every 250 ms), readers request the same (membership).
-    A killed process's writers, though, are reported only once its participant lease (6 s)
-    expires (Fast DDS 2.9.1; docs/RELIABILITY.md, Faults tried).
+    liveliness with a 6 s lease (announced every 2 s), readers request the same (membership):
+    the participant lease, since a killed process's writers are reported only once its
+    participant lease (6 s) expires anyway (Fast DDS 2.9.1; docs/RELIABILITY.md, Faults tried).
+    A 1 s lease announced every 250 ms bought nothing for kills and cost a tick in two at 96
+    sensors (111 ms median tick against 57 ms, docs/DEPLOYMENT.md), and lapsed under load.
   State (mission status): RELIABLE + TRANSIENT_LOCAL + KEEP_LAST, so a late joiner gets the
     last samples of each instance. Lockstep reports and tick-dones: the durable profiles below.
   Data sharing is OFF everywhere: Fast DDS turns it on by itself for bounded types (ClockTick,
@@ -92,8 +94,8 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>2</sec><nanosec>0</nanosec></announcement_period>
         </liveliness>
       </qos>
       <times>
@@ -129,7 +131,7 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
       </qos>
     </data_reader>
@@ -162,8 +164,8 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>2</sec><nanosec>0</nanosec></announcement_period>
         </liveliness>
       </qos>
       <times>
@@ -196,7 +198,7 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
@@ -242,8 +244,8 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>2</sec><nanosec>0</nanosec></announcement_period>
         </liveliness>
       </qos>
       <times>
@@ -275,7 +277,7 @@
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+          <lease_duration><sec>6</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
       </qos>
     </data_reader>

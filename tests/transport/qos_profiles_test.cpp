@@ -83,9 +83,18 @@ TEST(TransportQosProfiles, StreamLivelinessOffersWhatReadersRequest) {
   const dds::DataWriterQos w = WriterQos(p, tr::kStreamWriterProfile);
   const dds::DataReaderQos r = ReaderQos(p, tr::kStreamReaderProfile);
   EXPECT_EQ(w.liveliness().kind, dds::AUTOMATIC_LIVELINESS_QOS);
-  EXPECT_DOUBLE_EQ(Seconds(w.liveliness().lease_duration), 1.0);
-  // Fast DDS refuses a writer whose announcement period is not below its lease.
-  EXPECT_LT(Seconds(w.liveliness().announcement_period), Seconds(w.liveliness().lease_duration));
+  // The participant lease: a killed writer is reported at the participant lease anyway, and a
+  // shorter one lapsed under load (docs/DEPLOYMENT.md).
+  dds::DomainParticipantQos pq;
+  ASSERT_EQ(dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                tr::kParticipantProfile, pq),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_DOUBLE_EQ(Seconds(w.liveliness().lease_duration),
+                   Seconds(pq.wire_protocol().builtin.discovery_config.leaseDuration));
+  // Fast DDS refuses a writer whose announcement period is not below its lease; three
+  // announcements per lease tolerate two that come late.
+  EXPECT_LE(Seconds(w.liveliness().announcement_period),
+            Seconds(w.liveliness().lease_duration) / 3.0);
   // Compatible only when the offered lease is no longer than the requested one.
   EXPECT_LE(Seconds(w.liveliness().lease_duration), Seconds(r.liveliness().lease_duration));
 }
