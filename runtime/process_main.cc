@@ -188,7 +188,9 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
     if (const int bad = ApplyScenario(sc, cl, name, takes_sensor_id, &o); bad != 0) return bad;
     const int rc = fn(sc, o);
     spdlog::info("exit {}", rc);
-    return rc;
+    // The role's participant is gone: skip Fast DDS's fixed 100 ms at static destruction.
+    spdlog::shutdown();
+    transport::ExitProcess(rc);
   } catch (const config::ConfigError& e) {
     spdlog::error("{}", e.what());
     return 2;

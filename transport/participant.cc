@@ -1,5 +1,6 @@
 #include "transport/participant.h"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <utility>
 
 #include <arpa/inet.h>
+#include <unistd.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -32,6 +34,18 @@ extern "C" const char* __asan_default_options() { return "new_delete_type_mismat
 namespace ipas::transport {
 
 namespace dds = eprosima::fastdds::dds;
+
+namespace {
+std::atomic<int> g_live_participants{0};
+}  // namespace
+
+int LiveParticipants() { return g_live_participants.load(); }
+
+void ExitProcess(int rc) {
+  std::fflush(nullptr);
+  if (g_live_participants.load() != 0) std::exit(rc);
+  _exit(rc);
+}
 
 std::string DefaultProfilesFile() {
   const char* env = std::getenv("IPAS_QOS_PROFILES");
@@ -246,6 +260,7 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
     listener_ = std::make_unique<MissionListener>(options.mission, options.on_other_mission);
   CreateParticipant(options, file);
   CreatePublisherSubscriber();
+  g_live_participants.fetch_add(1);
 }
 
 void ParticipantCore::CreateParticipant(const ParticipantOptions& options, const std::string& file) {
@@ -308,6 +323,9 @@ void ParticipantCore::CreatePublisherSubscriber() {
 }
 
 ParticipantCore::~ParticipantCore() {
+  struct Count {
+    ~Count() { g_live_participants.fetch_sub(1); }
+  } count;
   // Deleting the participant is what removes its shared-memory segment from /dev/shm.
   if (participant_->delete_contained_entities() != ReturnCode_t::RETCODE_OK ||
       dds::DomainParticipantFactory::get_instance()->delete_participant(participant_) !=

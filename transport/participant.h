@@ -147,6 +147,15 @@ class ParticipantCore {
 
 }  // namespace detail
 
+// Ends the process with exit code rc once every Participant of it is deleted (their DDS entities
+// and /dev/shm files are gone by then): stdio flushed, then _exit, skipping the static
+// destructors, among them Fast DDS 2.9's DomainParticipantFactory, which sleeps a fixed 100 ms
+// before returning (measured: every process's last 0.11 s). While a participant is still alive
+// it exits normally (std::exit), destructors and all.
+[[noreturn]] void ExitProcess(int rc);
+// How many ParticipantCores exist now.
+int LiveParticipants();
+
 // Writers and Readers are made from a Participant and may outlive it: the DDS participant is
 // deleted (and its /dev/shm files removed) when the Participant and all of them are gone.
 class Participant {

@@ -18,6 +18,7 @@
 #include "ipas/mission.h"
 #include "record/run_record.h"
 #include "launcher.h"
+#include "transport/participant.h"
 #include "monitor.h"
 #include "out_dir.h"
 #include "planning_commands.h"
@@ -140,7 +141,9 @@ void ValidateHere(const ipas::config::Scenario& sc) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   CLI::App app{
       "ipas: interactive planning and sensing. `run` runs a mission as separate processes "
       "(field simulator, actor, sensor agents) over Fast DDS, in lockstep by default, or with "
@@ -469,4 +472,12 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The monitor's and the launcher's participants are gone by now: skip Fast DDS's fixed 100 ms
+  // at static destruction (transport::ExitProcess).
+  ipas::transport::ExitProcess(Main(argc, argv));
 }
