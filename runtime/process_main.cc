@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <string>
@@ -187,6 +188,11 @@ int ProcessMain(int argc, char** argv, const char* name, const char* what, Proce
     const config::Scenario sc = config::LoadScenario(scenario);
     if (const int bad = ApplyScenario(sc, cl, name, takes_sensor_id, &o); bad != 0) return bad;
     const int rc = fn(sc, o);
+    // Test hook (tests/cli/fault_test.sh): the process named here dies by SIGABRT after its
+    // mission work and output are done, as a Fast DDS assertion in teardown would kill it.
+    if (const char* victim = std::getenv("IPAS_TEST_ABORT_AFTER_OUTPUT");
+        rc == 0 && victim != nullptr && logger_name == victim)
+      std::abort();
     spdlog::info("exit {}", rc);
     // The role's participant is gone: skip Fast DDS's fixed 100 ms at static destruction.
     spdlog::shutdown();

@@ -6,7 +6,7 @@
 #                                          actor_restart | actor_kill_anywhere | faults_demo |
 #                                          sensor_restart | sensor_kill_anywhere |
 #                                          consensus_restart |
-#                                          launcher_kill | full_disk
+#                                          launcher_kill | full_disk | teardown_abort
 # Every case checks that the mission completes (or ends with a clear reason), that the record
 # lists the fault and every membership change, that no process of ours outlives its bound, and
 # that /dev/shm keeps nothing of the mission that no live process uses (tests/cli/shm_check.py:
@@ -48,6 +48,30 @@ no_leftovers() {
 }
 
 case "$case_name" in
+  teardown_abort)
+    # The field simulator, then sensor 1, dies by SIGABRT after its mission work and output are
+    # done (the test hook IPAS_TEST_ABORT_AFTER_OUTPUT, as a Fast DDS assertion while leaving
+    # would kill it under load). The mission is finished, so it is not a failure: exit 0, the
+    # record written and equal to the in-process run but for the note naming the process, and
+    # the launcher's warning says what happened.
+    scenario 2
+    "$ipas" run "$tmp/s.yaml" --engine inproc --out "$tmp/i" --no-plot --quiet > /dev/null || fail "in-process run"
+    for victim in field_sim sensor_1; do
+      IPAS_TEST_ABORT_AFTER_OUTPUT=$victim "$ipas" run "$tmp/s.yaml" --domain "$domain" --out "$tmp/d_$victim" --no-plot --quiet > "$tmp/d_$victim.log" 2>&1; rc=$?
+      [ "$rc" -eq 0 ] || { cat "$tmp/d_$victim.log"; fail "$victim aborted after its output: mission exit $rc"; }
+      name="${victim/_/ }"; [ "$victim" = field_sim ] && name=field_sim
+      grep -q "ipas: warning: a mission process failed while leaving, after its work was done and written" "$tmp/d_$victim.log" || { cat "$tmp/d_$victim.log"; fail "no warning for $victim"; }
+      grep -q "^  $name: killed (signal 6) after writing its whole output" "$tmp/d_$victim.log" || { cat "$tmp/d_$victim.log"; fail "the warning does not name $name and its signal"; }
+      /usr/bin/python3 - "$tmp/d_$victim/summary.json" "$name" <<'PY' || fail "the record does not name the process that failed while leaving"
+import json, sys
+s = json.load(open(sys.argv[1]))
+f = s.get("processes_failed_after_output")
+assert f == [{"process": sys.argv[2], "exit": "killed", "signal": 6}], f
+PY
+      /usr/bin/python3 "$src/tests/cli/record_compare.py" "$tmp/d_$victim" "$tmp/i" --ignore engine --ignore processes_failed_after_output || fail "the record of the run where $victim aborted differs"
+    done
+    echo "teardown_abort: field_sim and sensor 1 aborted after their output; both missions exit 0 with whole records"
+    ;;
   sensor_kill)
     # Sensor 1 SIGKILLs itself when it reaches tick 120. The actor waits report_timeout, drops it
     # from the barrier and gives its basis to a live sensor: the record equals the in-process

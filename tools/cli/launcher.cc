@@ -18,6 +18,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "config/scenario_limits.h"
 #include "config/yaml_reader.h"
 #include "mission_id.h"
@@ -283,24 +285,58 @@ std::string StartDiscovery(const config::Scenario& sc, const HostPlan& plan, Pro
 bool LaunchResult::MissionOk() const {
   if (rc.empty()) return false;
   for (std::size_t i = 0; i < rc.size(); ++i)
-    if (rc[i] != 0 && names[i].rfind("sensor", 0) != 0) return false;
+    if (!Done(i) && names[i].rfind("sensor", 0) != 0) return false;
   return true;
 }
 
 bool LaunchResult::ok() const {
   if (rc.empty()) return false;
-  for (int r : rc)
-    if (r != 0) return false;
+  for (std::size_t i = 0; i < rc.size(); ++i)
+    if (!Done(i)) return false;
   return true;
 }
 
 std::string LaunchResult::Failures() const {
   std::string s;
   for (std::size_t i = 0; i < rc.size(); ++i)
-    if (rc[i] != 0)
+    if (!Done(i))
       s += "  " + names[i] + ": " + ExitText(rc[i]) + "\n";
   return s;
 }
+
+std::string LaunchResult::AfterFinish() const {
+  std::string s;
+  for (std::size_t i = 0; i < rc.size(); ++i)
+    if (rc[i] != 0 && Done(i))
+      s += "  " + names[i] + ": " + ExitText(rc[i]) +
+           (i < signals.size() && signals[i] != 0 ? " (signal " + std::to_string(signals[i]) + ")" : "") +
+           " after writing its whole output\n";
+  return s;
+}
+
+namespace {
+
+// The --out file of a mission process's command line ("" when it has none).
+std::string OutputOf(const ProcessSpec& s) {
+  for (std::size_t i = 0; i + 1 < s.argv.size(); ++i)
+    if (s.argv[i] == "--out") return s.argv[i + 1];
+  return "";
+}
+
+// The output is there and whole: written atomically, so a JSON object that parses is the one the
+// process finished.
+bool WholeOutput(const std::string& path) {
+  if (path.empty()) return false;
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    return nlohmann::json::parse(in).is_object();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
 
 LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& plan,
                                  MissionLaunch launch, std::chrono::duration<double> bound) {
@@ -333,8 +369,15 @@ LaunchResult RunMissionProcesses(const config::Scenario& sc, const HostPlan& pla
     res.rc = group.WaitAll(bound);
   }
   res.rc.resize(res.names.size(), -1);
-  for (std::size_t i = 0; i < res.names.size(); ++i)
+  for (std::size_t i = 0; i < res.names.size(); ++i) {
     res.restarts.push_back(i < group.specs().size() ? group.restarted(i) : 0);
+    res.failed_after_output.push_back(res.rc[i] != 0 && i < group.specs().size() &&
+                                      WholeOutput(OutputOf(group.specs()[i])));
+    res.signals.push_back(i < group.specs().size() ? group.signal(i) : 0);
+  }
+  if (const std::string late = res.AfterFinish(); !late.empty())
+    std::fprintf(stderr, "ipas: warning: a mission process failed while leaving, after its work "
+                 "was done and written (kept; see its log):\n%s", late.c_str());
   res.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   servers.KillAll();
   RemoveLeftShm(shm_before, launch.domain);
@@ -368,7 +411,9 @@ int LaunchHostProcesses(const config::Scenario& sc, const HostPlan& plan, const 
       RunMissionProcesses(sc, plan, l, std::chrono::duration<double>(options.timeout_s));
   for (std::size_t i = 0; i < r.names.size(); ++i)
     std::printf("%s: %s\n", r.names[i].c_str(),
-                r.rc[i] == 0 ? "done (exit 0)" : ExitText(r.rc[i]).c_str());
+                r.rc[i] == 0 ? "done (exit 0)"
+                : r.Done(i) ? ("done, then " + ExitText(r.rc[i]) + " while leaving").c_str()
+                            : ExitText(r.rc[i]).c_str());
   std::printf("host %s: %zu processes in %.2f s wall: %s\n", plan.host.c_str(), r.names.size(),
               r.wall_s, r.ok() ? "all done" : "FAILED");
   if (!r.ok()) {
@@ -419,7 +464,7 @@ LaunchResult RunRecordHost(const config::Scenario& sc, const RecordHost& rh, con
       std::printf("%s: restarted %d time%s, resumed from its checkpoint (%s/checkpoint)\n",
                   lr.names[i].c_str(), lr.restarts[i], lr.restarts[i] == 1 ? "" : "s", dir.c_str());
   for (std::size_t i = 0; i < lr.rc.size(); ++i) {
-    if (lr.rc[i] == 0) continue;
+    if (lr.Done(i)) continue;
     std::string file = lr.names[i];
     for (char& c : file) c = c == ' ' ? '_' : c;
     const bool sensor = lr.names[i].rfind("sensor", 0) == 0 && lr.MissionOk();

@@ -87,6 +87,12 @@ struct LaunchResult {
   std::vector<std::string> names;
   std::vector<int> rc;  // exit codes, -1 killed
   std::vector<int> restarts;  // how often each was restarted (supervision)
+  // Whether process i failed (rc[i] != 0) only after it had written its whole output file
+  // (--out: referee.json, actor.json, sensor_K.json): its mission work is done and kept; it
+  // died while leaving (e.g. a Fast DDS assertion during teardown under load). Such a process
+  // counts as done for ok() and MissionOk(), and is reported by AfterFinish().
+  std::vector<bool> failed_after_output;
+  std::vector<int> signals;  // the signal that ended process i, 0 when it exited
   double wall_s = 0.0;
   bool ok() const;
   // The field simulator and the actor (those that ran here) exited 0: the record can be made.
@@ -95,6 +101,12 @@ struct LaunchResult {
   bool MissionOk() const;
   // One line per process that failed: "  sensor 1: exit 3".
   std::string Failures() const;
+  // One line per process that failed after writing its output: "  field_sim: killed (signal
+  // 6) after writing its output".
+  std::string AfterFinish() const;
+  bool Done(std::size_t i) const {
+    return rc[i] == 0 || (i < failed_after_output.size() && failed_after_output[i]);
+  }
 };
 
 // Starts the discovery server (if this machine runs it) and plan's mission processes, waits for

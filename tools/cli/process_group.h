@@ -50,6 +50,8 @@ class ProcessGroup {
   bool Running(std::size_t i);
   // How often children[i] was restarted (ProcessSpec::restarts).
   int restarted(std::size_t i) const { return restarted_[i]; }
+  // The signal that ended children[i] (0: it exited, or still runs).
+  int signal(std::size_t i) const { return signal_[i]; }
 
  private:
   bool Reap(std::size_t i, bool block);

@@ -54,6 +54,10 @@ void PrintAndRecord(const config::Scenario& sc, const StaticProblem& problem,
   // Samples the processes refused (docs/PROTOCOL.md, Sample validation), only when there were any (so records compare).
   if (time.is_object() && time.contains("dropped") && !time["dropped"].empty())
     summary["dropped_samples"] = time["dropped"];
+  // Processes that died while leaving, after writing their whole output (only when there were
+  // any, so records compare).
+  if (time.is_object() && time.contains("failed_after_output"))
+    summary["processes_failed_after_output"] = time["failed_after_output"];
   // Realtime runs say so (lockstep is the default and is not written, so records compare).
   if (time.is_object() && time.value("time_mode", "lockstep") == "realtime") {
     summary["time_mode"] = "realtime";
@@ -124,6 +128,11 @@ int RunIpastDistributed(const config::Scenario& sc, const std::string& dir,
   nlohmann::json extra = referee;
   extra["mission_id"] = rh.mission;
   extra["dropped"] = DroppedSamples(actor_out, referee, dir, sc.ipast.n_s);
+  for (std::size_t i = 0; i < lr.rc.size(); ++i)
+    if (lr.rc[i] != 0 && lr.Done(i))
+      extra["failed_after_output"].push_back(
+          {{"process", lr.names[i]}, {"exit", ExitText(lr.rc[i])},
+           {"signal", i < lr.signals.size() ? lr.signals[i] : 0}});
   PrintAndRecord(sc, problem, r, "dist", quiet, rec, extra);
   const double ticks_s = referee.value("ticks_wall_s", 0.0);
   std::printf("distributed mission: %zu processes, %d ticks in %.2f s wall (%.0f us per tick "
