@@ -97,7 +97,7 @@ set_tests_properties(transport.ddsping_two_processes PROPERTIES
 # made by the test (multicast discovery; Discovery Server with multicast off), and `ipas run` with a
 # local Discovery Server. Each has its own domain id and server port. Exit 77: namespaces cannot be
 # created here (the test says why).
-foreach(variant_domain_port multicast:120:11960 server:121:11961 local_server:122:11962)
+foreach(variant_domain_port multicast:120:11960 server:121:11961 local_server:122:11962 pair:144:11963)
   string(REPLACE ":" ";" vdp ${variant_domain_port})
   list(GET vdp 0 variant)
   list(GET vdp 1 dom)

@@ -54,7 +54,11 @@ trap 'exit 1' INT TERM
 fail() { echo "FAIL: $*"; exit 1; }
 skip() { echo "SKIP: $*"; exit 77; }
 
-case "$variant" in multicast|server|local_server) ;; *) fail "unknown variant $variant" ;; esac
+case "$variant" in multicast|server|local_server|pair) ;; *) fail "unknown variant $variant" ;; esac
+# pair: the server variant at scale: 24 sensors over the three hosts and a redundant pair of
+# discovery servers (server 0 on host a, server 1 on host b), server 0 SIGKILLed as soon as it
+# listens, while the clients are still discovering: the mission must complete through server 1.
+mode="$variant"; [ "$variant" = pair ] && mode=server
 
 if [ "$variant" = local_server ]; then
   # `ipas run --engine dist` with deployment.discovery: server: every process here, clients of a
@@ -95,7 +99,7 @@ fi
 command -v ip >/dev/null || skip "no 'ip' program (iproute2): cannot create network namespaces"
 ip netns add "${p}sw" 2>"$tmp/netns.err" ||
   skip "cannot create network namespaces here ($(head -1 "$tmp/netns.err")); needs root or CAP_SYS_ADMIN + CAP_NET_ADMIN"
-if [ "$variant" = server ]; then
+if [ "$mode" = server ]; then
   command -v fast-discovery-server >/dev/null || fail "fast-discovery-server (Debian fastdds-tools) is not installed"
 fi
 
@@ -115,7 +119,7 @@ for h in "${hosts[@]}"; do
   net ip -n "${p}sw" link add "p$h" type veth peer name eth0 netns "$ns"
   net ip -n "${p}sw" link set "p$h" master br0 up
   net ip -n "$ns" addr add "10.77.0.$i/24" dev eth0
-  if [ "$variant" = server ]; then
+  if [ "$mode" = server ]; then
     net ip -n "$ns" link set eth0 multicast off
   fi
   net ip -n "$ns" link set eth0 up
@@ -124,7 +128,7 @@ for h in "${hosts[@]}"; do
   fi
   i=$((i + 1))
 done
-if [ "$variant" = server ]; then
+if [ "$mode" = server ]; then
   # No multicast can leave a host: there is no route for it.
   out="$(ip netns exec "${p}b" "$py" -c "
 import socket
@@ -172,17 +176,34 @@ for _ in $(seq 50); do [ -e "$tmp/frames.ready" ] && break; sleep 0.1; done
 
 # --- the scenario: the illustrative IPAST mission on three hosts ------------------------------
 scen="$tmp/ipast_3hosts.yaml"
-cp "$src/configs/ipast_illustrative.yaml" "$scen"
-{
-  echo "deployment:"
-  echo "  discovery: $variant"
-  echo "  domain: $domain"
-  [ "$variant" = server ] && echo "  server: {host: a, address: 10.77.0.1, port: $ds_port}"
-  echo "  hosts:"
-  echo "    a: {processes: [field_sim, actor]}"
-  echo "    b: {processes: [sensor 0]}"
-  echo "    c: {processes: [sensor 1]}"
-} >> "$scen"
+if [ "$variant" = pair ]; then
+  sed -e 's/^  n_s: 2$/  n_s: 24/' "$src/configs/ipast_illustrative.yaml" > "$scen"
+  list() { local from="$1" to="$2" out="" k; for k in $(seq "$from" "$to"); do out="$out, sensor $k"; done; echo "${out#, }"; }
+  {
+    echo "deployment:"
+    echo "  discovery: server"
+    echo "  domain: $domain"
+    echo "  server:"
+    echo "    - {host: a, address: 10.77.0.1, port: $ds_port}"
+    echo "    - {host: b, address: 10.77.0.2, port: $((ds_port + 1))}"
+    echo "  hosts:"
+    echo "    a: {processes: [field_sim, actor, $(list 0 7)]}"
+    echo "    b: {processes: [$(list 8 15)]}"
+    echo "    c: {processes: [$(list 16 23)]}"
+  } >> "$scen"
+else
+  cp "$src/configs/ipast_illustrative.yaml" "$scen"
+  {
+    echo "deployment:"
+    echo "  discovery: $variant"
+    echo "  domain: $domain"
+    [ "$variant" = server ] && echo "  server: {host: a, address: 10.77.0.1, port: $ds_port}"
+    echo "  hosts:"
+    echo "    a: {processes: [field_sim, actor]}"
+    echo "    b: {processes: [sensor 0]}"
+    echo "    c: {processes: [sensor 1]}"
+  } >> "$scen"
+fi
 "$ipas" validate "$scen" >/dev/null || fail "the generated deployment is refused"
 
 "$ipas" run "$scen" --engine inproc --out "$tmp/inproc" --no-plot --quiet > "$tmp/inproc.log" 2>&1 ||
@@ -197,6 +218,16 @@ for h in c b a; do   # the record host last: the others wait for it
   launch_pids+=($!)
 done
 declare -A rc
+if [ "$variant" = pair ]; then
+  # Server 0 dies as soon as it listens: discovery has to go through server 1 alone.
+  for _ in $(seq 300); do
+    grep -q "fast-discovery-server -i 0) listening" "$tmp/launch_a.log" 2>/dev/null && break
+    sleep 0.02
+  done
+  pkill -KILL -f "fast-discovery-server -i 0 -l 10.77.0.1 -p $ds_port" ||
+    fail "discovery server 0 was not running to be killed"
+  echo "discovery server 0 killed at $(date +%T.%N)"
+fi
 deadline=$(( $(date +%s) + bound + 15 ))
 for idx in "${!launch_pids[@]}"; do
   pid=${launch_pids[$idx]}
@@ -231,13 +262,18 @@ done
 read -r mcast ucast < "$tmp/frames" || fail "no packet count"
 echo "switch: $mcast UDP multicast frames, $ucast UDP unicast frames"
 [ "$ucast" -gt 0 ] || fail "no UDP traffic crossed the switch: the hosts did not talk over the network"
-if [ "$variant" = multicast ]; then
+if [ "$mode" = multicast ]; then
   [ "$mcast" -gt 0 ] || fail "no multicast frame crossed the switch with multicast discovery"
 else
   [ "$mcast" -eq 0 ] || fail "$mcast multicast frames crossed the switch with multicast off"
   grep -q "discovery server (fast-discovery-server -i 0) listening on 10.77.0.1:$ds_port" "$tmp/launch_a.log" ||
     { cat "$tmp/launch_a.log"; fail "host a did not start the discovery server"; }
   grep -q "Server is running" "$tmp/host_a/discovery_server.log" || fail "no discovery server log"
+  if [ "$variant" = pair ]; then
+    grep -q "discovery server (fast-discovery-server -i 1) listening on 10.77.0.2:$((ds_port + 1))" "$tmp/launch_b.log" ||
+      { cat "$tmp/launch_b.log"; fail "host b did not start discovery server 1"; }
+    grep -q "Server is running" "$tmp/host_b/discovery_server_1.log" || fail "no log of discovery server 1"
+  fi
 fi
 
 # --- control: with multicast off, multicast discovery cannot find the other hosts --------------
@@ -257,6 +293,30 @@ if [ "$variant" = server ]; then
   cat "$tmp"/control_a/logs/*.log > "$tmp/control_a_processes.log" 2>/dev/null
   grep -q "did not subscribe in time" "$tmp/control_a_processes.log" || { cat "$tmp/control_a.log" "$tmp/control_a_processes.log"; fail "control: unexpected failure"; }
   echo "control: multicast discovery with multicast off fails as it must (host a exit $crc, host b exit $cbrc)"
+fi
+
+# --- control: with one server, its death at the start leaves the clients nobody to discover by -
+if [ "$variant" = pair ]; then
+  awk '/^  server:$/ {print "  server: {host: a, address: 10.77.0.1, port: '"$ds_port"'}"; skip=2; next}
+       skip > 0 {skip--; next} {print}' "$scen" > "$tmp/control.yaml"
+  grep -q "^  server: {host: a" "$tmp/control.yaml" || fail "control scenario not made"
+  cpids=()
+  for h in c b a; do
+    ip netns exec "$p$h" "$ipas" launch --host "$h" "$tmp/control.yaml" --out "$tmp/control_$h" \
+      --mission control --no-plot --quiet --wait 10 --timeout 60 > "$tmp/control_$h.log" 2>&1 &
+    cpids+=($!); launch_pids+=($!)
+  done
+  for _ in $(seq 300); do
+    grep -q "fast-discovery-server -i 0) listening" "$tmp/control_a.log" 2>/dev/null && break
+    sleep 0.02
+  done
+  pkill -KILL -f "fast-discovery-server -i 0 -l 10.77.0.1 -p $ds_port" || fail "control: no server to kill"
+  crcs=""
+  for pid in "${cpids[@]}"; do wait "$pid"; crcs="$crcs $?"; done
+  case "$crcs" in *" 0"*) cat "$tmp"/control_*.log; fail "control: a host's mission succeeded with its only server dead (exits:$crcs): the pair variant proves nothing" ;; esac
+  cat "$tmp"/control_a/logs/*.log > "$tmp/control_a_processes.log" 2>/dev/null
+  grep -q "did not subscribe in time" "$tmp/control_a_processes.log" || { cat "$tmp/control_a.log"; fail "control: unexpected failure"; }
+  echo "control: with its only server dead the mission cannot discover (exits:$crcs)"
 fi
 
 # --- hygiene ----------------------------------------------------------------------------------
