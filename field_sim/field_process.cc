@@ -157,11 +157,13 @@ int Run(const config::Scenario& sc, const runtime::ProcessOptions& o) {
   const int rc = runtime::Drive(role, ports);
   if (rc != 0) return rc;
   spdlog::info("ticks 0..{} in {:.3f} s wall", role.last_tick(), ports.ticks_wall_s);
-  ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   if (role.inbound().counter().total() > 0)
     spdlog::warn("dropped samples: {}", role.inbound().counter().Summary());
+  // The referee's work is done: its output first, so that a failure while leaving (a Fast DDS
+  // assertion as peers go, under load) cannot take a finished mission's scores with it.
   util::WriteFileAtomically(o.out, Record(m, role, ports, o).dump() + "\n");
   spdlog::info("referee: {} plans scored", role.plans_scored());
+  ports.clock_w.WaitForAcknowledgments(Seconds(std::min(o.wait_s, runtime::kAckBound)));
   return 0;
 }
 
