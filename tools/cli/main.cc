@@ -314,6 +314,11 @@ int Main(int argc, char** argv) {
   mon->add_option("--security", mon_security,
                   "DDS-Security credentials directory (tools/make_security DIR): join a secured "
                   "mission with the monitor role (subscribe only)");
+  std::string mon_ds;
+  mon->add_option("--discovery-server", mon_ds,
+                  "ADDR:PORT[,ADDR:PORT] of the mission's Discovery Server(s), as `ipas run` "
+                  "prints them (from 16 sensors on it starts a private pair): their clients do "
+                  "not hear a multicast monitor");
 
   ipas::cli::CompareOptions cmp;
   std::string cmp_rounds, cmp_radii, cmp_graphs;
@@ -348,7 +353,7 @@ int Main(int argc, char** argv) {
   try {
     if (const int rc = ipas::cli::RunPlanningCommands(); rc >= 0) return rc;
     if (*mon) return ipas::cli::RunMonitor(mon_domain, mon_mission, mon_idle, mon_every,
-                                           mon_security);
+                                           mon_security, mon_ds);
     if (*run) {
       ipas::cli::DistOptions dist;
       dist.domain = domain;

@@ -11,7 +11,7 @@
 namespace ipas::cli {
 
 int RunMonitor(int domain, const std::string& mission, double idle_s, int every,
-               const std::string& security_dir) {
+               const std::string& security_dir, const std::string& discovery_server) {
   namespace tr = ipas::transport;
   using Clock = std::chrono::steady_clock;
   tr::InstallShutdownHandlers();
@@ -23,6 +23,11 @@ int RunMonitor(int domain, const std::string& mission, double idle_s, int every,
     std::fflush(stdout);
   };
   if (!security_dir.empty()) po.security = tr::SecurityFilesFor(security_dir, "monitor");
+  if (!discovery_server.empty() && !tr::ParseDiscoveryServer(discovery_server, &po)) {
+    std::fprintf(stderr, "ipas: error: --discovery-server: must be ADDR:PORT or ADDR:PORT,ADDR:PORT "
+                 "(IPv4 addresses, ports 1-65535), got '%s'\n", discovery_server.c_str());
+    return 2;
+  }
   tr::Participant part(po);
   tr::Reader<msg::ActorTickDone> done_r(part, tr::kActorTickDoneTopic, tr::kStreamReaderProfile);
   tr::Reader<msg::Plan> plan_r(part, tr::kPlanTopic, tr::kStreamReaderProfile);

@@ -11,7 +11,10 @@ namespace ipas::cli {
 // every mission on the domain; a line names each mission seen there). Returns 0 after a stop tick, 1 on idle timeout.
 // security_dir not empty: DDS-Security with the monitor role's credentials from that directory
 // (tools/make_security), which may only subscribe.
+// discovery_server not empty: ADDR:PORT[,ADDR:PORT] of the mission's Discovery Server(s) (what
+// `ipas run` prints as "discovery server ... listening on"), whose clients never hear a
+// multicast participant.
 int RunMonitor(int domain, const std::string& mission, double idle_s, int every,
-               const std::string& security_dir = "");
+               const std::string& security_dir = "", const std::string& discovery_server = "");
 
 }  // namespace ipas::cli
