@@ -1,9 +1,20 @@
 // One network node's consensus traffic over DDS: its inbox ipas/consensus/<self> and a writer to
 // every other node's inbox (the mission::ConsensusPort of a process). Which messages a step
 // takes is the core's decision (mission/consensus_step.h).
+//
+// Test hooks (tests/cli/consensus_test.sh; never set in a mission): the environment variable
+// IPAS_TEST_CONSENSUS_HOOK holds comma-separated KIND:NODE:STEP:ROUND:SECONDS items that widen
+// a race window of node NODE at its messages of (STEP, ROUND) deterministically:
+//   delay    sleeps SECONDS before writing them (a slow neighbour);
+//   rematch  once it has written them, deletes its inbox reader (what the reader had received is
+//            kept) and makes a new one SECONDS later: every writer to this inbox sees its reader
+//            go and a new one match, as after a participant lease lapse;
+//   stop     once it has written them, stops the whole process for SECONDS (SIGSTOP; a process
+//            descheduled that long).
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,14 +41,29 @@ class ConsensusLink final : public mission::ConsensusPort {
   std::optional<mission::ConsensusEnvelope> Take() override;
   // Blocks up to `slice` for a message (kept for the next Take).
   bool Await(std::chrono::milliseconds slice);
-  std::size_t queued() const { return inbox_.queued() + (held_ ? 1 : 0); }
+  std::size_t queued() const { return inbox_->queued() + kept_.size() + (held_ ? 1 : 0); }
+
+  struct Hook {
+    enum class Kind { kDelay, kRematch, kStop } kind = Kind::kDelay;
+    int node = -1, step = -1, round = -1;
+    double seconds = 0.0;
+  };
+  // IPAS_TEST_CONSENSUS_HOOK's items; throws std::invalid_argument naming a malformed one.
+  static std::vector<Hook> HooksFromEnvironment();
 
  private:
+  void BeforeSend(const mission::ConsensusEnvelope& m);
+  void BeforeTake();
+  const transport::Participant& part_;
+  int self_;
   estimation::EstimationMode mode_;
   int n_p_;
-  transport::Reader<msg::ConsensusMessage> inbox_;
+  std::unique_ptr<transport::Reader<msg::ConsensusMessage>> inbox_;
   std::vector<std::unique_ptr<transport::Writer<msg::ConsensusMessage>>> out_;
   std::optional<msg::ConsensusMessage> held_;
+  std::deque<msg::ConsensusMessage> kept_;  // taken from a deleted inbox reader (rematch hook)
+  std::vector<Hook> hooks_;                 // this node's, not yet struck
+  std::optional<Hook> armed_;               // struck at the next Take
 };
 
 }  // namespace ipas::runtime

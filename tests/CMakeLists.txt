@@ -188,6 +188,19 @@ add_test(NAME fault.rogue_publisher
 set_tests_properties(fault.rogue_publisher PROPERTIES LABELS "integration;fault" TIMEOUT 120
                      RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=132)
 
+# Consensus over DDS when a node's inbox reader goes and a new one matches (docs/PROTOCOL.md,
+# Consensus over DDS): test hooks make the race deterministic in the middle of the mission and at
+# its last step, for ICF and KCF; every process must exit 0 and the record equal the in-process one.
+foreach(case_domain mid:142 end:143)
+  string(REPLACE ":" ";" cd ${case_domain})
+  list(GET cd 0 case)
+  list(GET cd 1 dom)
+  add_test(NAME consensus.rematch_${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consensus_test.sh $<TARGET_FILE:ipas> ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(consensus.rematch_${case} PROPERTIES LABELS "integration;fault" TIMEOUT 180
+                       RESOURCE_LOCK dds_shm ENVIRONMENT IPAS_TEST_DOMAIN=${dom})
+endforeach()
+
 # Two missions on one DDS domain at once (docs/PROTOCOL.md, Mission identity): each keeps its solo
 # record, and a log names the other mission.
 add_test(NAME cli.two_missions
