@@ -196,8 +196,10 @@ inline msg::ConsensusMessage ToWire(const mission::ConsensusEnvelope& e) {
   if (e.kind != mission::ConsensusKind::kRound) {
     w.step(e.step);
     w.round(0);
-    if (e.kind == mission::ConsensusKind::kStateRequest) {
-      w.kind(msg::CONSENSUS_STATE_REQUEST);
+    if (e.kind == mission::ConsensusKind::kStateRequest ||
+        e.kind == mission::ConsensusKind::kFinished) {
+      w.kind(e.kind == mission::ConsensusKind::kFinished ? msg::CONSENSUS_FINISHED
+                                                         : msg::CONSENSUS_STATE_REQUEST);
       w.n_p(0);
       return w;
     }
@@ -247,9 +249,10 @@ inline mission::ConsensusEnvelope FromWire(const msg::ConsensusMessage& w,
   auto vec = [](const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   };
-  if (w.kind() == msg::CONSENSUS_STATE_REQUEST) {
-    e.kind = mission::ConsensusKind::kStateRequest;
-    // A request carries no numbers; one that does is not ours: to nobody, so dropped.
+  if (w.kind() == msg::CONSENSUS_STATE_REQUEST || w.kind() == msg::CONSENSUS_FINISHED) {
+    e.kind = w.kind() == msg::CONSENSUS_FINISHED ? mission::ConsensusKind::kFinished
+                                                 : mission::ConsensusKind::kStateRequest;
+    // A request or a finish carries no numbers; one that does is not ours: to nobody, so dropped.
     if (w.n_p() != 0 || !w.matrix().empty() || !w.vec_a().empty() || !w.vec_b().empty()) e.to = -1;
     return e;
   }

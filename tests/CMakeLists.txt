@@ -211,5 +211,6 @@ set_tests_properties(cli.two_missions PROPERTIES LABELS integration TIMEOUT 120
 # The roles' schedules through scripted ports (no DDS).
 ipas_add_test(mission/actor_role_test.cpp)
 ipas_add_test(mission/sensor_role_test.cpp)
+ipas_add_test(mission/consensus_step_test.cpp)
 ipas_add_test(mission/field_role_test.cpp)
 ipas_add_test(mission/actor_torn_journal_test.cpp)

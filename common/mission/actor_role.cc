@@ -64,6 +64,15 @@ void ActorRole::WaitEnded(WaitEnd why, Peer) {
     case Phase::kConsensus:
       Fail(step_.Missing());
       break;
+    case Phase::kFinish:
+      if (why == WaitEnd::kExpired) {
+        ports_.Warn(WaitEndedReason(why, step_.MissingFinish(), "", options_.wait_s) +
+                    "; leaving");
+        phase_ = Phase::kEnd;
+      } else {
+        Fail(WaitEndedReason(why, step_.MissingFinish(), "", options_.wait_s));
+      }
+      break;
     default:
       Fail("stopped waiting");
   }
@@ -412,6 +421,15 @@ std::optional<Progress> ActorRole::Step() {
         return Progress::Waiting({Input::kConsensus, step_.key(), options_.wait_s});
       }
       view_.Apply(done_msg_);
+      phase_ = done_ ? Phase::kFinish : Phase::kEnd;
+      return std::nullopt;
+    case Phase::kFinish:
+      // The mission's last filter step is over; the actor leaves once its neighbours have all
+      // its messages of it (docs/PROTOCOL.md, Consensus over DDS).
+      if (!step_.Finish(*ports_.Consensus())) {
+        if (!step_.failure().empty()) return Fail(step_.failure());
+        return Progress::Waiting({Input::kConsensus, ConsensusStep::kFinishKey, options_.wait_s});
+      }
       phase_ = Phase::kEnd;
       return std::nullopt;
     case Phase::kEnd:

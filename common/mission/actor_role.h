@@ -68,7 +68,7 @@ class ActorRole {
   long progress() const { return progress_ + step_.moves(); }
 
  private:
-  enum class Phase { kResume, kReports, kRtClock, kFault, kTick, kConsensus, kEnd, kDone };
+  enum class Phase { kResume, kReports, kRtClock, kFault, kTick, kConsensus, kFinish, kEnd, kDone };
   Progress Fail(const std::string& why);
   std::optional<Progress> Step();
   std::optional<Progress> RealtimeClock();

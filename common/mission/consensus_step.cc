@@ -36,6 +36,7 @@ void ConsensusStep::Begin(est::NetworkNode* node, const est::LocalMeasurement& m
   round_ = 0;
   step_ = -1;
   published_ = false;
+  sent_this_step_ = false;
   got_.clear();
   // Messages kept between steps for a step already over are stale.
   for (auto it = early_.begin(); it != early_.end() && it->first.first < node->steps();) {
@@ -58,13 +59,20 @@ bool ConsensusStep::Advance(ConsensusPort& port) {
             return false;
           }
         }
+        sent_this_step_ = true;
       }
       published_ = true;
       got_.clear();
       // Only a node without neighbours publishes nothing; one with neighbours knows its step.
       const auto it = early_.find({step_, node_->mode() == est::EstimationMode::kIcf ? round_ : 0});
       if (!nbrs_.empty() && it != early_.end()) {
-        for (est::NetworkMessage& e : it->second) got_.push_back(std::move(e));
+        for (est::NetworkMessage& e : it->second) {
+          if (std::binary_search(nbrs_.begin(), nbrs_.end(), e.from()) && !Got(e.from())) {
+            got_.push_back(std::move(e));
+          } else {
+            ++dropped_;
+          }
+        }
         early_.erase(it);
       }
     }
@@ -84,7 +92,8 @@ bool ConsensusStep::Advance(ConsensusPort& port) {
       }
       const std::pair<int, int> key{w->step, w->round};
       if (key == want) {
-        if (std::binary_search(nbrs_.begin(), nbrs_.end(), w->from)) {
+        // A copy of one taken already (a durable history given again) is dropped.
+        if (std::binary_search(nbrs_.begin(), nbrs_.end(), w->from) && !Got(w->from)) {
           got_.push_back(std::move(*w->message));
         } else {
           ++dropped_;
@@ -102,10 +111,47 @@ bool ConsensusStep::Advance(ConsensusPort& port) {
   }
   if (node_) {
     node_->FinishStep();
+    finished_step_ = sent_this_step_ ? step_ : -1;
+    finished_nbrs_ = sent_this_step_ ? nbrs_ : std::vector<int>{};
+    finish_sent_ = false;
     Save(*node_, port);
   }
   node_ = nullptr;
   return failure_.empty();
+}
+
+bool ConsensusStep::Got(int from) const {
+  return std::any_of(got_.begin(), got_.end(),
+                     [&](const est::NetworkMessage& m) { return m.from() == from; });
+}
+
+bool ConsensusStep::Finish(ConsensusPort& port) {
+  if (finished_nbrs_.empty()) return true;
+  if (!finish_sent_) {
+    for (int j : finished_nbrs_) {
+      ++moves_;
+      if (!port.Send(j, {self_, j, finished_step_, 0, std::nullopt, ConsensusKind::kFinished,
+                         std::nullopt})) {
+        failure_ = "cannot write a consensus message";
+        return false;
+      }
+    }
+    finish_sent_ = true;
+  }
+  Serve(port);
+  if (!failure_.empty()) return false;
+  return std::all_of(finished_nbrs_.begin(), finished_nbrs_.end(), [&](int j) {
+    return finished_from_.count({j, finished_step_}) > 0;
+  });
+}
+
+std::string ConsensusStep::MissingFinish() const {
+  std::string who;
+  for (int j : finished_nbrs_)
+    if (finished_from_.count({j, finished_step_}) == 0)
+      who += (who.empty() ? "" : ", ") + std::to_string(j);
+  return "the word of node(s) " + who + " that they finished step " +
+         std::to_string(finished_step_);
 }
 
 void ConsensusStep::Save(const est::NetworkNode& node, ConsensusPort& port) {
@@ -135,10 +181,14 @@ void ConsensusStep::AnswerHeld(ConsensusPort& port) {
   held_ = std::move(still);
 }
 
-// A state request or reply taken from the port.
+// A state request or reply, or a neighbour's word that it finished, taken from the port.
 void ConsensusStep::Other(ConsensusEnvelope&& w, ConsensusPort& port) {
   if (w.to != self_ || w.step < 0) {
     ++dropped_;
+    return;
+  }
+  if (w.kind == ConsensusKind::kFinished) {
+    finished_from_.insert({w.from, w.step});  // a copy changes nothing
     return;
   }
   if (w.kind == ConsensusKind::kStateRequest) {

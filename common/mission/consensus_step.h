@@ -9,12 +9,17 @@
 // modes): a node answers a rejoining node's request for the estimate as of the end of step s
 // from that copy, once it has finished step s (while it waits for a tick-done or for reports,
 // its role calls Serve); a rejoining node asks its sources, combines their replies into its
-// prior and adopts it. A request or a reply is never taken for a round's message.
+// prior and adopts it. A request or a reply is never taken for a round's message. After the
+// mission's last step a node tells its neighbours it has finished it and waits until each has
+// told it the same (Finish): a node that left at once could take its last messages with it.
+// A round's message that comes again (a durable history given once more to a reader matched
+// anew) is taken once.
 // Pure: core only; the messages go through a ConsensusPort.
 #pragma once
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +59,12 @@ class ConsensusStep {
   // inbox was matched is lost).
   void ResendRequests() { requested_ = false; }
   std::string MissingTransfer() const;
+  // After the mission's last step (Advance returned true): tells that step's neighbours this
+  // node has finished it, then takes what the port holds until each neighbour has said the
+  // same. true: every neighbour has (at once for a node that sent nothing in the step: mode
+  // local, or no neighbours). false: waiting (MissingFinish() says for whom), or failure().
+  bool Finish(ConsensusPort& port);
+  std::string MissingFinish() const;
   // The last state transfer (observers, tests).
   struct Transfer {
     int step = -1;
@@ -72,6 +83,8 @@ class ConsensusStep {
   long moves() const { return moves_; }
   // The wait's key: one per (step, round).
   long key() const { return static_cast<long>(step_) * 1000 + round_; }
+  // The wait's key while finishing (no step's key is negative; a transfer's is above it).
+  static constexpr long kFinishKey = -1000000000L;
   // What the last step began with (observers).
   const estimation::LocalMeasurement& measurement() const { return measurement_; }
   const estimation::NetworkTopology& topology() const { return topology_; }
@@ -83,6 +96,7 @@ class ConsensusStep {
   int round_ = 0, step_ = -1;
   bool published_ = false;
   std::vector<estimation::NetworkMessage> got_;
+  bool Got(int from) const;
   std::map<std::pair<int, int>, std::vector<estimation::NetworkMessage>> early_;
   long dropped_ = 0, moves_ = 0;
   std::string failure_;
@@ -100,6 +114,12 @@ class ConsensusStep {
   estimation::NetworkNode* rejoining_ = nullptr;
   bool requested_ = false;
   Transfer transfer_;
+  // The last finished step this node sent messages in, to whom, and who has said it finished
+  // which step (kFinished, kept as they come, also before this node has finished).
+  int finished_step_ = -1;
+  std::vector<int> finished_nbrs_;
+  bool sent_this_step_ = false, finish_sent_ = false;
+  std::set<std::pair<int, int>> finished_from_;
 };
 
 // Whose estimates a rejoining node `self` takes: its neighbours in `topology` (the last step's),

@@ -53,10 +53,12 @@ struct ClockTick {
 
 // A consensus message between network nodes: a round's message, or the state transfer to a
 // rejoining node (docs/PROTOCOL.md, Restarts in the network modes): a request for the estimate
-// as of the end of step `step`, and its reply. `message` (a round) or `estimate` (a reply) is
-// empty when the sample could not be read as one of this mission's (wrong sizes, non-finite
-// numbers): it is dropped and counted.
-enum class ConsensusKind { kRound, kStateRequest, kStateReply };
+// as of the end of step `step`, and its reply; or, after the mission's last step `step`, a
+// node's word that it has finished that step, so has every message of it from its neighbours
+// (kFinished: they leave only once they have it; docs/PROTOCOL.md, Consensus over DDS).
+// `message` (a round) or `estimate` (a reply) is empty when the sample could not be read as one
+// of this mission's (wrong sizes, non-finite numbers): it is dropped and counted.
+enum class ConsensusKind { kRound, kStateRequest, kStateReply, kFinished };
 struct ConsensusEnvelope {
   int from = 0, to = 0, step = 0, round = 0;
   std::optional<estimation::NetworkMessage> message;

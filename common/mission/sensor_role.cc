@@ -110,6 +110,17 @@ void SensorRole::WaitEnded(WaitEnd why, Peer who) {
     case Phase::kConsensus:
       Fail(step_.Missing());
       break;
+    case Phase::kFinish:
+      // This node's work is done: what it waited for was only to keep its last messages
+      // available to the neighbours that have not said they finished.
+      if (why == WaitEnd::kExpired) {
+        ports_.Warn(WaitEndedReason(why, step_.MissingFinish(), "", options_.wait_s) +
+                    "; leaving");
+        phase_ = Phase::kDone;
+      } else {
+        Fail(WaitEndedReason(why, step_.MissingFinish(), "", options_.wait_s));
+      }
+      break;
     case Phase::kTransfer:
       // A reply written before this process's inbox was matched is lost: ask again.
       if (why == WaitEnd::kExpired && ++transfer_asks_ * kTransferAskEvery_s < options_.wait_s) {
@@ -240,8 +251,19 @@ std::optional<Progress> SensorRole::Step() {
     case Phase::kApply:
       for (const SensorCommand& c : done_.commands)
         if (c.sensor_id == id_) node_.OnCommand(c);
-      phase_ = done_.done || k_ > m_.final_tick ? Phase::kDone : Phase::kFault;
+      phase_ = !(done_.done || k_ > m_.final_tick) ? Phase::kFault
+               : filter_                          ? Phase::kFinish
+                                                  : Phase::kDone;
       return std::nullopt;
+    case Phase::kFinish:
+      // The mission's last filter step is over; this node leaves once its neighbours have all
+      // its messages of it (docs/PROTOCOL.md, Consensus over DDS).
+      if (!step_.Finish(*ports_.Consensus())) {
+        if (!step_.failure().empty()) return Fail(step_.failure());
+        return Progress::Waiting({Input::kConsensus, ConsensusStep::kFinishKey, options_.wait_s});
+      }
+      phase_ = Phase::kDone;
+      return Progress::Done();
     case Phase::kFault:
       return Faults();
     case Phase::kTransfer:

@@ -61,7 +61,9 @@ class SensorRole {
   long progress() const { return progress_ + step_.moves(); }
 
  private:
-  enum class Phase { kTickDone, kConsensus, kApply, kFault, kTransfer, kTruth, kRealtime, kDone };
+  enum class Phase {
+    kTickDone, kConsensus, kApply, kFault, kTransfer, kTruth, kRealtime, kFinish, kDone
+  };
   Progress Fail(const std::string& why);
   std::optional<Progress> Step();
   std::optional<Progress> TakeTickDone();

@@ -134,18 +134,31 @@
       </qos>
     </data_reader>
 
-    <!-- Consensus messages (estimation.mode icf | kcf): the stream QoS, but each node has a
-         writer per other node and a sample may be 40 KB (N_P = 100), so the history is allocated
-         on demand instead of preallocated. -->
+    <!-- Consensus messages (estimation.mode icf | kcf; docs/PROTOCOL.md, Consensus over DDS):
+         RELIABLE and TRANSIENT_LOCAL, each node a writer per other node's inbox, a sample up to
+         40 KB (N_P = 100), so the history is allocated on demand. Durable because a reader can
+         lose its match and match again while both processes live (a process stalled past the
+         participant lease of 6 s is dropped by its peers and found again): a VOLATILE writer
+         drops what it writes while its reader is unmatched, and a consensus round would wait
+         for it forever. A reader matched anew is given the writer's last 4 samples.
+         Why 4 suffice: a node writes its message of a round to a neighbour only after it has
+         taken that neighbour's message of the round before, which the neighbour wrote after it
+         had taken this node's message of the round before that. So at any time a neighbour has
+         yet to take at most 2 of a writer's samples: the last round's and the current one's
+         (ICF; KCF and step boundaries 1), or the last round's and the word that the last step
+         is finished. State replies to a rejoining node are all equal, the last one suffices.
+         KEEP_LAST therefore never replaces a sample a reader still needs; the copies of samples
+         a reader had taken are dropped by the core (mission/consensus_step.h). -->
     <data_writer profile_name="ipas_consensus_writer">
       <topic>
         <historyQos>
-          <kind>KEEP_ALL</kind>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>512000</max_samples>
+          <max_samples>512</max_samples>
           <max_instances>128</max_instances>
-          <max_samples_per_instance>4000</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>4</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -158,7 +171,7 @@
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
         </reliability>
         <durability>
-          <kind>VOLATILE</kind>
+          <kind>TRANSIENT_LOCAL</kind>
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -192,7 +205,7 @@
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>VOLATILE</kind>
+          <kind>TRANSIENT_LOCAL</kind>
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>

@@ -46,6 +46,25 @@ TEST(ConsensusWire, AStateRequestAndReplyRoundTrip) {
   }
 }
 
+// The word that the last step is finished: no numbers; one with numbers is to nobody.
+TEST(ConsensusWire, AFinishRoundTripsAndOneWithNumbersIsNobodys) {
+  const mission::ConsensusEnvelope fin{3, 0, 214, 0, std::nullopt, ConsensusKind::kFinished,
+                                       std::nullopt};
+  msg::ConsensusMessage w = runtime::ToWire(fin);
+  EXPECT_EQ(w.kind(), msg::CONSENSUS_FINISHED);
+  for (EstimationMode mode : {EstimationMode::kIcf, EstimationMode::kKcf}) {
+    const mission::ConsensusEnvelope r = runtime::FromWire(w, mode, kNp);
+    EXPECT_EQ(r.kind, ConsensusKind::kFinished);
+    EXPECT_EQ(r.from, 3);
+    EXPECT_EQ(r.to, 0);
+    EXPECT_EQ(r.step, 214);
+    EXPECT_FALSE(r.message);
+    EXPECT_FALSE(r.estimate);
+  }
+  w.matrix({1.0});
+  EXPECT_EQ(runtime::FromWire(w, EstimationMode::kIcf, kNp).to, -1);
+}
+
 TEST(ConsensusWire, MalformedStateSamplesAreDroppedAndCounted) {
   const mission::ConsensusEnvelope rep{0, 1, 5, 0, std::nullopt, ConsensusKind::kStateReply,
                                        Sample()};
