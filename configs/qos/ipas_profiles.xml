@@ -173,6 +173,12 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
+        <!-- A KEEP_LAST history is full after 4 samples, and Fast DDS then sends a heartbeat
+             with every sample, which every reader answers: +16% CPU per mission (ICF ring,
+             8 sensors, medians of 8 missions, against the VOLATILE KEEP_ALL profile before).
+             Without it the periodic heartbeat below serves, as it did then, and the cost was
+             within the noise (medians of 6). -->
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
