@@ -171,7 +171,7 @@ set_tests_properties(cli.deploy_loss PROPERTIES LABELS "integration;fault" TIMEO
 foreach(case_domain sensor_kill:128 sensor_stop:129 field_death:130 actor_death:131
                     actor_restart:133 actor_kill_anywhere:134 sensor_kill_liveliness:135
                     faults_demo:136 launcher_kill:137 full_disk:138 sensor_restart:139
-                    sensor_kill_anywhere:140 consensus_restart:141 teardown_abort:142)
+                    sensor_kill_anywhere:140 consensus_restart:141 teardown_abort:145)
   string(REPLACE ":" ";" cd ${case_domain})
   list(GET cd 0 fault_case)
   list(GET cd 1 fault_domain)
