@@ -200,10 +200,12 @@ case "$case_name" in
     [ "$rc" -eq 2 ] || fail "n_s 100000: exit $rc ($out)"
     case "$out" in "ipas: error: sensors.n_s: must be at most 128"*) ;; *) fail "n_s 100000: $out" ;; esac
     # 128 sensors, each its own process holding H (8 B x 10^6 x 10^4 = 80 GB): no machine has that.
+    # 132 processes: the field simulator, the actor, 128 sensor agents and the Discovery Server
+    # pair `ipas run` starts from 16 sensors on.
     printf 'grid: {n_r: 1000}\nfield: {n_p: 10000}\nsensors: {n_s: 128}\n' > "$tmp/mem.yaml"
     out="$("$ipas" validate "$tmp/mem.yaml" 2>&1)"; rc=$?
     [ "$rc" -eq 2 ] || fail "memory: exit $rc ($out)"
-    case "$out" in "ipas: error: grid.n_r: the mission needs about "*" TB of memory in 130 processes, more than the "*" this machine has available; most of it: "*"the design matrix H"*) ;; *) fail "memory: $out" ;; esac
+    case "$out" in "ipas: error: grid.n_r: the mission needs about "*" TB of memory in 132 processes, more than the "*" this machine has available; most of it: "*"the design matrix H"*) ;; *) fail "memory: $out" ;; esac
     # Wide overlapping bases: only building the problem shows that P_grid does not exist.
     printf 'field: {n_p: 225, theta_guess: 0.11}\n' > "$tmp/wide.yaml"
     out="$("$ipas" validate "$tmp/wide.yaml" 2>&1)"; rc=$?
