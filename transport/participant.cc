@@ -39,8 +39,6 @@ namespace {
 std::atomic<int> g_live_participants{0};
 }  // namespace
 
-int LiveParticipants() { return g_live_participants.load(); }
-
 void ExitProcess(int rc) {
   std::fflush(nullptr);
   if (g_live_participants.load() != 0) std::exit(rc);

@@ -153,8 +153,6 @@ class ParticipantCore {
 // before returning (measured: every process's last 0.11 s). While a participant is still alive
 // it exits normally (std::exit), destructors and all.
 [[noreturn]] void ExitProcess(int rc);
-// How many ParticipantCores exist now.
-int LiveParticipants();
 
 // Writers and Readers are made from a Participant and may outlive it: the DDS participant is
 // deleted (and its /dev/shm files removed) when the Participant and all of them are gone.
